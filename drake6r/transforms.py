@@ -1,0 +1,155 @@
+"""Rigid transforms in numpy, batched over leading dimensions.
+
+Conventions (stated once, used everywhere):
+
+* A pose ``X_AB`` is a homogeneous matrix of shape ``(..., 4, 4)``: the pose
+  of frame B in frame A, so ``p_A = X_AB @ p_B``.
+* Rotations are active, right-handed, shape ``(..., 3, 3)``.
+* Angles are radians, lengths metres.
+
+No pydrake import here: this module is the numpy core the kinematics share.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from drake6r.errors import InputError
+
+#: Tolerance on ``R^T R - I`` and ``det R - 1`` for a matrix to count as a
+#: rotation (pose input to ``ik`` and friends).
+ROTATION_TOLERANCE = 1e-6
+
+
+def check_joints(q, *, name: str = "q", n: int = 6) -> np.ndarray:
+    """Coerce joint values to a float array of shape ``(..., n)``.
+
+    Raises
+    ------
+    InputError
+        If the last dimension is not ``n`` or a value is NaN or infinite.
+    """
+    try:
+        q = np.asarray(q, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise InputError(f"Expected {name} as numbers of shape (..., {n}), got {q!r}") from exc
+    if q.ndim == 0 or q.shape[-1] != n:
+        raise InputError(f"Expected {name} of shape (..., {n}) in radians, got shape {q.shape}")
+    if not np.all(np.isfinite(q)):
+        bad = np.argwhere(~np.isfinite(q))[0]
+        raise InputError(
+            f"Expected finite {name}, got {q[tuple(bad)]} at index {tuple(int(i) for i in bad)}"
+        )
+    return q
+
+
+def check_pose(X, *, name: str = "X", tol: float = ROTATION_TOLERANCE) -> np.ndarray:
+    """Coerce a pose to a float array of shape ``(..., 4, 4)`` and validate it.
+
+    The rotation block must be orthonormal with determinant +1 to within
+    ``tol`` and the last row must be ``[0, 0, 0, 1]``.
+
+    Raises
+    ------
+    InputError
+        On a wrong shape, NaN/inf, or a rotation block that is not a rotation.
+    """
+    try:
+        X = np.asarray(X, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise InputError(f"Expected {name} as a (..., 4, 4) pose, got {X!r}") from exc
+    if X.ndim < 2 or X.shape[-2:] != (4, 4):
+        raise InputError(f"Expected {name} of shape (..., 4, 4), got shape {X.shape}")
+    if not np.all(np.isfinite(X)):
+        raise InputError(f"Expected a finite pose {name}, got NaN or inf entries")
+    bottom = X[..., 3, :]
+    if np.max(np.abs(bottom - [0.0, 0.0, 0.0, 1.0]), initial=0.0) > tol:
+        raise InputError(f"Expected the last row of {name} to be [0, 0, 0, 1], got {bottom}")
+    R = X[..., :3, :3]
+    err = np.abs(np.swapaxes(R, -1, -2) @ R - np.eye(3)).max(axis=(-1, -2))
+    det = np.linalg.det(R)
+    worst = float(np.max(np.maximum(err, np.abs(det - 1.0)), initial=0.0))
+    if worst > tol:
+        raise InputError(
+            f"Expected the rotation block of {name} to be a rotation "
+            f"(|R^T R - I| and |det R - 1| <= {tol:g}), got a deviation of {worst:.3g}"
+        )
+    return X
+
+
+def rot_x(angle) -> np.ndarray:
+    """Rotation about x by ``angle`` (rad), shape ``(..., 3, 3)``."""
+    c, s = np.cos(angle), np.sin(angle)
+    o, z = np.ones_like(c), np.zeros_like(c)
+    return np.stack([o, z, z, z, c, -s, z, s, c], axis=-1).reshape(np.shape(c) + (3, 3))
+
+
+def rot_y(angle) -> np.ndarray:
+    """Rotation about y by ``angle`` (rad), shape ``(..., 3, 3)``."""
+    c, s = np.cos(angle), np.sin(angle)
+    o, z = np.ones_like(c), np.zeros_like(c)
+    return np.stack([c, z, s, z, o, z, -s, z, c], axis=-1).reshape(np.shape(c) + (3, 3))
+
+
+def rot_z(angle) -> np.ndarray:
+    """Rotation about z by ``angle`` (rad), shape ``(..., 3, 3)``."""
+    c, s = np.cos(angle), np.sin(angle)
+    o, z = np.ones_like(c), np.zeros_like(c)
+    return np.stack([c, -s, z, s, c, z, z, z, o], axis=-1).reshape(np.shape(c) + (3, 3))
+
+
+def rot_axis(axis, angle) -> np.ndarray:
+    """Rotation about the unit vector ``axis`` (3,) by ``angle`` (...,), Rodrigues."""
+    k = np.asarray(axis, dtype=float)
+    k = k / np.linalg.norm(k)
+    K = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
+    angle = np.asarray(angle, dtype=float)[..., None, None]
+    return np.eye(3) + np.sin(angle) * K + (1.0 - np.cos(angle)) * (K @ K)
+
+
+def make_pose(R=None, p=None) -> np.ndarray:
+    """Assemble ``(..., 4, 4)`` poses from rotations ``(..., 3, 3)`` and positions ``(..., 3)``."""
+    R = np.eye(3) if R is None else np.asarray(R, dtype=float)
+    p = np.zeros(3) if p is None else np.asarray(p, dtype=float)
+    shape = np.broadcast_shapes(R.shape[:-2], p.shape[:-1])
+    X = np.zeros(shape + (4, 4))
+    X[..., :3, :3] = R
+    X[..., :3, 3] = p
+    X[..., 3, 3] = 1.0
+    return X
+
+
+def translation(x=0.0, y=0.0, z=0.0) -> np.ndarray:
+    """The pure translation ``(4, 4)``."""
+    return make_pose(p=[x, y, z])
+
+
+def invert_pose(X) -> np.ndarray:
+    """Inverse of rigid poses ``(..., 4, 4)`` using ``R^T``, not a general inverse."""
+    X = np.asarray(X, dtype=float)
+    R_T = np.swapaxes(X[..., :3, :3], -1, -2)
+    return make_pose(R_T, -(R_T @ X[..., :3, 3:4])[..., 0])
+
+
+def rotation_angle_between(R_a, R_b) -> np.ndarray:
+    """Angle (rad) of ``R_a^T R_b``, shape ``(...)``; accurate near 0 and near pi."""
+    R = np.swapaxes(np.asarray(R_a), -1, -2) @ np.asarray(R_b)
+    # atan2 of (|skew part|, trace part) keeps precision at small angles, where
+    # arccos((tr - 1) / 2) loses half the digits.
+    skew = np.stack(
+        [R[..., 2, 1] - R[..., 1, 2], R[..., 0, 2] - R[..., 2, 0], R[..., 1, 0] - R[..., 0, 1]],
+        axis=-1,
+    )
+    return np.arctan2(0.5 * np.linalg.norm(skew, axis=-1), 0.5 * (np.trace(R, axis1=-2, axis2=-1) - 1.0))
+
+
+def pose_error(X_a, X_b) -> tuple[np.ndarray, np.ndarray]:
+    """Position error (m) and rotation angle error (rad) between poses, each shape ``(...)``."""
+    X_a, X_b = np.asarray(X_a), np.asarray(X_b)
+    dp = np.linalg.norm(X_a[..., :3, 3] - X_b[..., :3, 3], axis=-1)
+    return dp, rotation_angle_between(X_a[..., :3, :3], X_b[..., :3, :3])
+
+
+def wrap_angle(angle) -> np.ndarray:
+    """Wrap angles to ``[-pi, pi)``."""
+    return (np.asarray(angle) + np.pi) % (2.0 * np.pi) - np.pi

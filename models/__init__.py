@@ -1,0 +1,1 @@
+"""Robot description files (YAML), shipped inside the package as ``drake6r.models``."""

@@ -1,0 +1,31 @@
+name: abb_irb2400_10
+description: ABB IRB 2400/10, 10 kg payload, 1.55 m reach
+source: >-
+  OPW parameters: opw_kinematics (Jmeyer1292), opw_parameters_examples.h,
+  makeIrb2400_10; the same set in rs-opw-kinematics (parameters_robots.rs).
+  Joint ranges and speeds: ABB IRB 2400 product specification (axis 1 ±180°,
+  axis 2 +110/−100°, axis 3 +65/−60°, axis 4 ±200°, axis 5 ±120°, axis 6 ±400°).
+  Accelerations, torques and link masses are our estimates.
+verified: >-
+  Parameters tested by opw_kinematics against an IKFast solver for this robot
+  (test/abb2400_ikfast_tests.cpp). Ranges from the data sheet as transcribed,
+  not re-checked against the current revision.
+opw:
+  a1_m: 0.100
+  a2_m: -0.135
+  b_m: 0.000
+  c1_m: 0.615
+  c2_m: 0.705
+  c3_m: 0.755
+  c4_m: 0.085
+  offsets_deg: [0, 0, -90, 0, 0, 0]
+  sign_corrections: [1, 1, 1, 1, 1, 1]
+joints:
+  lower_deg: [-180, -100, -60, -200, -120, -400]
+  upper_deg: [180, 110, 65, 200, 120, 400]
+  velocity_deg_s: [150, 150, 150, 360, 360, 450]
+  acceleration_deg_s2: [350, 350, 400, 900, 900, 1200]
+  effort_nm: [1300, 1300, 600, 100, 100, 50]
+links:
+  mass_kg: [110.0, 45.0, 35.0, 10.0, 4.0, 1.0]
+  radius_m: [0.20, 0.15, 0.12, 0.10, 0.08, 0.06, 0.045]
