@@ -1,0 +1,300 @@
+"""The plant bridge: a :class:`~drake6r.robot.Robot` as a Drake ``MultibodyPlant``.
+
+This is the one module of the core that imports pydrake.  The plant is
+generated from the model, not from a URDF: bodies ``base``, ``link_1`` …
+``link_6`` (and ``tool`` when the robot has one), revolute joints with the
+model's position, velocity and acceleration limits, an actuator per joint
+with its effort limit, cylinders as visual and collision geometry, masses
+and inertias from :mod:`drake6r.geometry`, and frames ``base``, ``flange``,
+``tcp``.
+
+Joint ``i``'s Drake position equals the model's ``q_i`` (sign corrections and
+offsets are folded into the joint frames), so ``plant.SetPositions(q)`` and
+:func:`drake6r.fk` agree exactly.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from pydrake.geometry import Box, Cylinder, SceneGraph, Sphere
+from pydrake.math import RigidTransform, RotationMatrix
+from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, CoulombFriction, MultibodyPlant
+from pydrake.multibody.tree import (
+    FixedOffsetFrame,
+    Frame,
+    RevoluteJoint,
+    RigidBody,
+    RotationalInertia,
+    SpatialInertia,
+)
+from pydrake.systems.framework import Context, DiagramBuilder
+
+from drake6r.errors import InputError
+from drake6r.geometry import body_segments, cylinder_rotation, link_inertia
+from drake6r.robot import Robot
+from drake6r.transforms import check_joints, make_pose, rot_axis
+
+LINK_COLOR = np.array([0.93, 0.45, 0.10, 1.0])  # industrial orange
+HOUSING_COLOR = np.array([0.25, 0.25, 0.28, 1.0])
+BASE_COLOR = np.array([0.35, 0.35, 0.38, 1.0])
+TOOL_COLOR = np.array([0.72, 0.55, 0.25, 1.0])
+TIP_COLOR = np.array([0.85, 0.10, 0.10, 1.0])
+_FRICTION = CoulombFriction(0.8, 0.6)
+
+
+@dataclass
+class RobotPlant:
+    """A robot in a Drake diagram under construction.
+
+    Attributes
+    ----------
+    robot : Robot
+    builder : DiagramBuilder
+        The caller may add systems and then ``builder.Build()``.
+    plant : MultibodyPlant
+        Finalized.
+    scene_graph : SceneGraph
+    model_instance : ModelInstanceIndex
+    bodies : list of RigidBody
+        ``base``, ``link_1`` … ``link_6``.
+    joints : list of RevoluteJoint
+        ``joint_1`` … ``joint_6`` (the model's joint names).
+    base_frame, flange_frame, tcp_frame : Frame
+        ``tcp`` is the flange when the robot has no tool.
+    """
+
+    robot: Robot
+    builder: DiagramBuilder
+    plant: MultibodyPlant
+    scene_graph: SceneGraph
+    model_instance: object
+    bodies: list
+    joints: list
+    base_frame: Frame
+    flange_frame: Frame
+    tcp_frame: Frame
+
+    def set_positions(self, plant_context: Context, q) -> None:
+        """Set the joint positions (6,) in rad, refusing NaN (it would abort Drake)."""
+        q = check_joints(q)
+        if q.shape != (6,):
+            raise InputError(f"Expected one configuration q of shape (6,), got shape {q.shape}")
+        self.plant.SetPositions(plant_context, self.model_instance, q)
+
+    def inverse_dynamics(self, q, qd, qdd) -> np.ndarray:
+        """Joint torques ``τ = M(q) q̈ + C(q, q̇) q̇ − τ_g(q)`` that realise a motion.
+
+        Gravity (and any other force element of the plant) is included: Drake's
+        ``CalcInverseDynamics`` alone omits it, so the force elements are
+        evaluated first and passed in.
+
+        Parameters
+        ----------
+        q, qd, qdd : array_like, shape (..., 6)
+            Positions (rad), velocities (rad/s), accelerations (rad/s²).
+
+        Returns
+        -------
+        ndarray, shape (..., 6)
+            Torques in N·m.
+        """
+        from pydrake.multibody.tree import MultibodyForces
+
+        q, qd, qdd = (check_joints(a, name=n) for a, n in ((q, "q"), (qd, "qd"), (qdd, "qdd")))
+        shape = np.broadcast_shapes(q.shape, qd.shape, qdd.shape)
+        q, qd, qdd = (np.broadcast_to(a, shape).reshape(-1, 6) for a in (q, qd, qdd))
+        context = self.plant.CreateDefaultContext()
+        forces = MultibodyForces(self.plant)
+        tau = np.empty_like(q)
+        for k in range(len(q)):
+            self.plant.SetPositions(context, self.model_instance, q[k])
+            self.plant.SetVelocities(context, self.model_instance, qd[k])
+            self.plant.CalcForceElementsContribution(context, forces)
+            tau[k] = self.plant.CalcInverseDynamics(context, qdd[k], forces)
+        return tau.reshape(shape)
+
+    def tcp_pose(self, plant_context: Context, *, frame: str = "tcp") -> np.ndarray:
+        """``X_BT`` (or ``X_BF`` with ``frame="flange"``) at the context's state, (4, 4)."""
+        target = self.tcp_frame if frame == "tcp" else self.flange_frame
+        return self.plant.CalcRelativeTransform(plant_context, self.base_frame, target).GetAsMatrix4()
+
+
+def _rigid(X) -> RigidTransform:
+    return RigidTransform(np.asarray(X, dtype=float))
+
+
+def _register_cylinder(plant, body, name, start, end, radius, color, collision):
+    start, end = np.asarray(start, float), np.asarray(end, float)
+    length = float(np.linalg.norm(end - start))
+    X_BG = RigidTransform(
+        RotationMatrix(cylinder_rotation(end - start)), 0.5 * (start + end)
+    )
+    plant.RegisterVisualGeometry(body, X_BG, Cylinder(radius, length), name, color)
+    if collision:
+        plant.RegisterCollisionGeometry(body, X_BG, Cylinder(radius, length), name, _FRICTION)
+
+
+def _add_link_geometry(plant: MultibodyPlant, robot: Robot, bodies, collision: bool):
+    chain = robot.chain
+    r0 = float(robot.link_radii[0])
+    base = bodies[0]
+    plate = Box(3.0 * r0, 3.0 * r0, 0.04)
+    X_plate = RigidTransform([0.0, 0.0, 0.02])
+    plant.RegisterVisualGeometry(base, X_plate, plate, "base_plate", BASE_COLOR)
+    if collision:
+        plant.RegisterCollisionGeometry(base, X_plate, plate, "base_plate", _FRICTION)
+    # Joint 1's frame sits at X_B0 on the base: a pedestal up to it.
+    p_B0 = chain.X_B0[:3, 3]
+    if np.linalg.norm(p_B0) > 1e-3:
+        _register_cylinder(plant, base, "pedestal", [0, 0, 0.04], p_B0, r0, BASE_COLOR, collision)
+    for i in range(1, 7):
+        body, radius = bodies[i], float(robot.link_radii[i])
+        for k, seg in enumerate(body_segments(robot, i)):
+            _register_cylinder(plant, body, f"link_{i}_segment_{k}", seg.start, seg.end,
+                               radius, LINK_COLOR, collision)
+        # A housing around the joint axis at the body origin, where the joint turns.
+        axis = chain.axes[i - 1]
+        half = 1.1 * radius
+        _register_cylinder(plant, body, f"joint_{i}_housing", -half * axis, half * axis,
+                           1.12 * radius, HOUSING_COLOR, False)
+    # The flange: a short disk at the end of link 6.
+    X_6F = chain.X_after[5]
+    z_F = X_6F[:3, 2]
+    p_F = X_6F[:3, 3]
+    r6 = float(robot.link_radii[6])
+    _register_cylinder(plant, bodies[6], "flange", p_F - 0.015 * z_F, p_F, 1.2 * r6,
+                       HOUSING_COLOR, False)
+
+
+def _add_tool(plant: MultibodyPlant, robot: Robot, model_instance, link_6, X_6F, collision):
+    tool = robot.tool
+    if tool.mass > 0:
+        M = SpatialInertia.MakeFromCentralInertia(
+            tool.mass, tool.p_FTcm, RotationalInertia(*(np.full(3, 4e-3 * tool.mass)), 0, 0, 0)
+        )
+    else:
+        M = SpatialInertia.Zero()
+    body = plant.AddRigidBody("tool", model_instance, M)
+    plant.WeldFrames(link_6.body_frame(), body.body_frame(), _rigid(X_6F))
+    # Torch: a straight barrel along the flange z, then a neck to the TCP.
+    p_T = tool.X_FT[:3, 3]
+    r = 0.6 * float(robot.link_radii[6])
+    bend = np.array([0.0, 0.0, 0.55 * p_T[2]]) if p_T[2] > 0.05 else np.zeros(3)
+    if np.linalg.norm(bend) > 1e-3:
+        _register_cylinder(plant, body, "tool_barrel", [0, 0, 0], bend, r, TOOL_COLOR, collision)
+    if np.linalg.norm(p_T - bend) > 1e-3:
+        _register_cylinder(plant, body, "tool_neck", bend, p_T, 0.45 * r, TOOL_COLOR, collision)
+    plant.RegisterVisualGeometry(body, RigidTransform(p_T), Sphere(0.5 * r), "tool_tip", TIP_COLOR)
+    return body
+
+
+def build_plant(
+    robot: Robot,
+    *,
+    time_step: float = 0.0,
+    builder: DiagramBuilder | None = None,
+    collision: bool = True,
+    gravity: bool = True,
+) -> RobotPlant:
+    """Generate the robot as a finalized ``MultibodyPlant`` with a ``SceneGraph``.
+
+    Parameters
+    ----------
+    robot : Robot
+    time_step : float
+        Plant time step in s; 0 gives a continuous plant.
+    builder : DiagramBuilder, optional
+        Add to this builder instead of a new one.
+    collision : bool
+        Register collision geometry (self-collisions between the robot's own
+        bodies are filtered out).
+    gravity : bool
+        Keep Drake's default gravity (−9.81 m/s² along world z); False zeroes it.
+
+    Returns
+    -------
+    RobotPlant
+        The plant is finalized; the builder is not yet built.
+    """
+    if time_step < 0 or not np.isfinite(time_step):
+        raise InputError(f"Expected time_step >= 0 in seconds, got {time_step!r}")
+    builder = builder or DiagramBuilder()
+    plant, scene_graph = AddMultibodyPlantSceneGraph(builder, time_step)
+    instance = plant.AddModelInstance(robot.name)
+    chain = robot.chain
+    lim = robot.limits
+
+    r0 = float(robot.link_radii[0])
+    base_mass = 4.0 * float(robot.link_masses[0])
+    bodies: list[RigidBody] = [
+        plant.AddRigidBody(
+            "base",
+            instance,
+            SpatialInertia.SolidCylinderWithMass(base_mass, r0, 0.2, [0.0, 0.0, 1.0]),
+        )
+    ]
+    plant.WeldFrames(plant.world_frame(), bodies[0].body_frame(), _rigid(robot.X_WB))
+
+    joints: list[RevoluteJoint] = []
+    X_parent_joint = chain.X_B0
+    for i in range(6):
+        mass, com, I_cm = link_inertia(robot, i + 1)
+        M = SpatialInertia.MakeFromCentralInertia(
+            mass, com, RotationalInertia(I_cm[0, 0], I_cm[1, 1], I_cm[2, 2],
+                                         I_cm[0, 1], I_cm[0, 2], I_cm[1, 2])
+        )
+        body = plant.AddRigidBody(f"link_{i + 1}", instance, M)
+        # At q_i = 0 the chain angle is -offsets_i: fold it into the parent frame.
+        X_PJ = X_parent_joint @ make_pose(rot_axis(chain.axes[i], -chain.offsets[i]))
+        parent = bodies[i].body_frame()
+        frame_on_parent = plant.AddFrame(
+            FixedOffsetFrame(f"{robot.joint_names[i]}_parent", parent, _rigid(X_PJ))
+        )
+        joint = plant.AddJoint(
+            RevoluteJoint(
+                robot.joint_names[i],
+                frame_on_parent,
+                body.body_frame(),
+                chain.signs[i] * chain.axes[i],
+                float(lim.lower[i]),
+                float(lim.upper[i]),
+            )
+        )
+        joint.set_velocity_limits([-lim.velocity[i]], [lim.velocity[i]])
+        joint.set_acceleration_limits([-lim.acceleration[i]], [lim.acceleration[i]])
+        plant.AddJointActuator(f"{robot.joint_names[i]}_motor", joint, float(lim.effort[i]))
+        bodies.append(body)
+        joints.append(joint)
+        X_parent_joint = chain.X_after[i]
+
+    flange = plant.AddFrame(FixedOffsetFrame("flange", bodies[6].body_frame(),
+                                             _rigid(chain.X_after[5])))
+    tcp = plant.AddFrame(FixedOffsetFrame("tcp", flange, _rigid(robot.X_FT)))
+    _add_link_geometry(plant, robot, bodies, collision)
+    all_bodies = list(bodies)
+    if robot.tool is not None:
+        all_bodies.append(_add_tool(plant, robot, instance, bodies[6], chain.X_after[5], collision))
+    if not gravity:
+        plant.mutable_gravity_field().set_gravity_vector([0.0, 0.0, 0.0])
+    plant.Finalize()
+    if collision:
+        from pydrake.geometry import CollisionFilterDeclaration, GeometrySet
+
+        ids = [g for b in all_bodies for g in plant.GetCollisionGeometriesForBody(b)]
+        scene_graph.collision_filter_manager().Apply(
+            CollisionFilterDeclaration().ExcludeWithin(GeometrySet(ids))
+        )
+    return RobotPlant(
+        robot=robot,
+        builder=builder,
+        plant=plant,
+        scene_graph=scene_graph,
+        model_instance=instance,
+        bodies=bodies,
+        joints=joints,
+        base_frame=bodies[0].body_frame(),
+        flange_frame=flange,
+        tcp_frame=tcp,
+    )

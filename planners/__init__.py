@@ -1,0 +1,38 @@
+"""planners: tasks → timed trajectories for drake6r robots.
+
+LIN and PTP paths, TOPP-RA retiming, chaining, planning jobs, dynamics and
+closed-loop simulation.  Imports ``drake6r``; ``drake6r`` never imports this.
+Names are imported on first use so that ``import planners`` stays light
+(toppra alone costs ~0.7 s).
+"""
+
+import importlib
+import logging
+
+logging.getLogger(__name__).addHandler(logging.NullHandler())
+
+# public name -> module that defines it
+_LAZY = {
+    "JointPath": "planners.paths",
+    "line": "planners.cartesian",
+    "joint_move": "planners.joint_moves",
+    "retime": "planners.timing",
+    "TimingResult": "planners.timing",
+    "Trajectory": "planners.trajectory",
+    "chain_moves": "planners.chaining",
+    "load_job": "planners.jobs",
+    "run_job": "planners.jobs",
+    "torques": "planners.dynamics",
+    "simulate": "planners.simulation",
+    "SimulationResult": "planners.simulation",
+}
+
+__all__ = list(_LAZY)
+
+
+def __getattr__(name):
+    if name in _LAZY:
+        value = getattr(importlib.import_module(_LAZY[name]), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module 'planners' has no attribute {name!r}")
