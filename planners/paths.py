@@ -1,0 +1,342 @@
+"""Geometric joint paths q(s): the value LIN and PTP planners return.
+
+A ``JointPath`` is a sampled curve in joint space over a path parameter s,
+interpolated by a C² cubic spline (not-a-knot; linear for two samples), so
+``q(s)``, ``dq/ds`` and ``d²q/ds²`` exist everywhere on ``[s[0], s[-1]]``.
+It also carries what the planner knows about it: a status with reason and
+location (a path that cannot be followed is a result, not an exception), and
+for a Cartesian line the segment, the tolerance and the TCP pose targeted at
+each sample.
+
+Path parameter
+--------------
+- LIN: s is the TCP arc length along the segment, m; the orientation follows
+  by slerp at the same fraction ``u = s / L``.  For a pure re-orientation
+  (L = 0) s is the rotation angle, rad.
+- PTP: s runs from 0 to 1 (a straight line in joint space).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from drake6r.errors import InputError
+from drake6r.transforms import make_pose
+
+# Path statuses.  "ok": the path can be followed.  "unreachable": the start or
+# goal pose has no IK solution.  "line_infeasible": both ends are reachable,
+# but the line cannot be followed (out of reach midway, joint limit,
+# singularity, forced branch change, joint jump).  "zero_length": nothing to do.
+STATUSES = ("ok", "unreachable", "line_infeasible", "zero_length")
+
+
+# -- SO(3) helpers (numpy, batched) -------------------------------------------
+def so3_log(R) -> np.ndarray:
+    """Rotation vector (…, 3), rad, of rotation matrices R (…, 3, 3)."""
+    R = np.asarray(R, dtype=float)
+    cos = np.clip((np.trace(R, axis1=-2, axis2=-1) - 1.0) / 2.0, -1.0, 1.0)
+    angle = np.arccos(cos)
+    w = np.stack([R[..., 2, 1] - R[..., 1, 2], R[..., 0, 2] - R[..., 2, 0], R[..., 1, 0] - R[..., 0, 1]], -1)
+    s = np.sin(angle)
+    out = np.empty(w.shape)
+    small = angle < 1e-6
+    near_pi = angle > np.pi - 1e-4
+    mid = ~small & ~near_pi
+    out[small] = 0.5 * w[small]
+    out[mid] = (angle[mid] / (2.0 * s[mid]))[..., None] * w[mid]
+    if np.any(near_pi):
+        # Axis from the symmetric part: R + I = 2 a aᵀ (+ O(π − θ)).
+        Rp = R[near_pi]
+        B = 0.5 * (Rp + np.eye(3))
+        k = np.argmax(np.diagonal(B, axis1=-2, axis2=-1), axis=-1)
+        a = B[np.arange(len(k)), :, k]
+        a /= np.linalg.norm(a, axis=-1, keepdims=True)
+        # Pick the sign that agrees with the antisymmetric part.
+        sign = np.where(np.sum(a * w[near_pi], -1) < 0, -1.0, 1.0)
+        out[near_pi] = (sign * angle[near_pi])[..., None] * a
+    return out
+
+
+def so3_exp(w) -> np.ndarray:
+    """Rotation matrices (…, 3, 3) of rotation vectors w (…, 3), rad (Rodrigues)."""
+    w = np.asarray(w, dtype=float)
+    angle = np.linalg.norm(w, axis=-1)
+    K = np.zeros(w.shape[:-1] + (3, 3))
+    K[..., 0, 1], K[..., 0, 2] = -w[..., 2], w[..., 1]
+    K[..., 1, 0], K[..., 1, 2] = w[..., 2], -w[..., 0]
+    K[..., 2, 0], K[..., 2, 1] = -w[..., 1], w[..., 0]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        a = np.where(angle > 1e-8, np.sin(angle) / angle, 1.0 - angle**2 / 6.0)
+        b = np.where(angle > 1e-8, (1.0 - np.cos(angle)) / angle**2, 0.5 - angle**2 / 24.0)
+    return np.eye(3) + a[..., None, None] * K + b[..., None, None] * (K @ K)
+
+
+@dataclass(frozen=True, eq=False)
+class LineSegment:
+    """The exact Cartesian segment a LIN move follows.
+
+    Parameters
+    ----------
+    X_start, X_goal : ndarray, shape (4, 4)
+        TCP poses in the robot base frame B.
+
+    Attributes
+    ----------
+    length : float
+        Translation length, m.
+    angle : float
+        Rotation angle from start to goal orientation, rad.
+    s_end : float
+        End of the path parameter: ``length`` (m), or ``angle`` (rad) for a
+        pure re-orientation.
+    """
+
+    X_start: np.ndarray
+    X_goal: np.ndarray
+    length: float = field(init=False)
+    angle: float = field(init=False)
+    _w: np.ndarray = field(init=False, repr=False)
+
+    def __post_init__(self):
+        X0 = np.array(self.X_start, dtype=float)
+        X1 = np.array(self.X_goal, dtype=float)
+        for X in (X0, X1):
+            X.setflags(write=False)
+        object.__setattr__(self, "X_start", X0)
+        object.__setattr__(self, "X_goal", X1)
+        object.__setattr__(self, "length", float(np.linalg.norm(X1[:3, 3] - X0[:3, 3])))
+        w = so3_log(X0[:3, :3].T @ X1[:3, :3])
+        object.__setattr__(self, "_w", w)
+        object.__setattr__(self, "angle", float(np.linalg.norm(w)))
+
+    @property
+    def rotation_only(self) -> bool:
+        """True when the TCP does not translate (s is then an angle, rad)."""
+        return self.length == 0.0
+
+    @property
+    def s_end(self) -> float:
+        return self.angle if self.rotation_only else self.length
+
+    def fraction(self, s) -> np.ndarray:
+        """``u = s / s_end`` ∈ [0, 1] (…)."""
+        s_end = self.s_end
+        return np.clip(np.asarray(s, dtype=float) / s_end, 0.0, 1.0) if s_end > 0 else np.zeros_like(s)
+
+    def pose_at(self, s) -> np.ndarray:
+        """Exact TCP pose(s) X_BT (…, 4, 4) at path parameter s (…): lerp + slerp."""
+        u = self.fraction(s)
+        p = self.X_start[:3, 3] + u[..., None] * (self.X_goal[:3, 3] - self.X_start[:3, 3])
+        R = self.X_start[:3, :3] @ so3_exp(u[..., None] * self._w)
+        return make_pose(R, p)
+
+    def deviation(self, X_BT, s) -> tuple[np.ndarray, np.ndarray]:
+        """Deviation of poses X_BT (…, 4, 4) from the segment.
+
+        Returns
+        -------
+        dp : ndarray (…)
+            Distance, m, from the TCP position to the segment (the geometric
+            distance to the line segment, independent of s).
+        dtheta : ndarray (…)
+            Angle, rad, between the TCP orientation and the slerp orientation at s.
+        """
+        X_BT = np.asarray(X_BT, dtype=float)
+        p = X_BT[..., :3, 3]
+        a, b = self.X_start[:3, 3], self.X_goal[:3, 3]
+        d = b - a
+        if self.length > 0:
+            u = np.clip(((p - a) @ d) / (d @ d), 0.0, 1.0)
+            dp = np.linalg.norm(p - (a + u[..., None] * d), axis=-1)
+        else:
+            dp = np.linalg.norm(p - a, axis=-1)
+        R_ref = self.pose_at(s)[..., :3, :3]
+        R_err = np.swapaxes(R_ref, -1, -2) @ X_BT[..., :3, :3]
+        cos = np.clip((np.trace(R_err, axis1=-2, axis2=-1) - 1.0) / 2.0, -1.0, 1.0)
+        return dp, np.arccos(cos)
+
+
+@dataclass(frozen=True)
+class PathFailure:
+    """Where and why a path cannot be followed.
+
+    Attributes
+    ----------
+    kind : str
+        ``"out_of_reach"``, ``"joint_limit"``, ``"singularity"`` (with
+        ``detail`` "wrist" / "shoulder" / "elbow"), ``"branch_change"``,
+        ``"joint_jump"``, ``"zero_length"``.
+    s : float
+        Path parameter where it happens (m, or rad for re-orientations).
+    p_BT : ndarray, shape (3,)
+        TCP position there, m, base frame.
+    joint : int or None
+        0-based joint index concerned, if one is.
+    detail : str
+        Further detail (singularity type, branch label, …).
+    """
+
+    kind: str
+    s: float
+    p_BT: np.ndarray
+    joint: int | None = None
+    detail: str = ""
+
+    def describe(self) -> str:
+        p = ", ".join(f"{1000 * x:.1f}" for x in self.p_BT)
+        where = f"at s = {self.s:.6g}, TCP ({p}) mm"
+        joint = f", joint {self.joint + 1}" if self.joint is not None else ""
+        detail = f" ({self.detail})" if self.detail else ""
+        return f"{self.kind}{detail} {where}{joint}"
+
+
+@dataclass(frozen=True, eq=False)
+class JointPath:
+    """A geometric joint path q(s), sampled and splined.
+
+    Parameters
+    ----------
+    s : array_like, shape (n,)
+        Path parameter at the samples, strictly increasing (n ≥ 2 for a
+        followable path; a failed plan may carry fewer).
+    q : array_like, shape (n, 6)
+        Joint positions at the samples, rad.
+    kind : {"line", "joint"}
+        LIN or PTP.
+    status : str
+        One of :data:`STATUSES`; ``"ok"`` when the path can be followed.
+    reason : str
+        Human-readable reason when status is not ``"ok"``.
+    failure : PathFailure, optional
+        Location of the failure.
+    segment : LineSegment, optional
+        For LIN: the exact segment.
+    tolerance : tuple of float, optional
+        For LIN: (position m, orientation rad) tolerance the sampling meets.
+    X_BT : ndarray, shape (n, 4, 4), optional
+        For LIN: the exact TCP pose targeted at each sample.
+    branch : ndarray of int, shape (n,), optional
+        IK slot (0–7) of each sample.
+    warnings : tuple of str
+        Non-fatal notes (e.g. passing close to a singularity).
+    """
+
+    s: np.ndarray
+    q: np.ndarray
+    kind: str = "joint"
+    status: str = "ok"
+    reason: str = ""
+    failure: PathFailure | None = None
+    segment: LineSegment | None = None
+    tolerance: tuple[float, float] | None = None
+    X_BT: np.ndarray | None = None
+    branch: np.ndarray | None = None
+    warnings: tuple[str, ...] = ()
+    _spline: object = field(init=False, repr=False, default=None)
+
+    def __post_init__(self):
+        s = np.array(self.s, dtype=float).reshape(-1)
+        q = np.array(self.q, dtype=float)
+        if q.ndim != 2 or q.shape[1] != 6 or q.shape[0] != s.size:
+            raise InputError(f"JointPath: expected s (n,) and q (n, 6), got s {s.shape} and q {q.shape}")
+        if not (np.all(np.isfinite(s)) and np.all(np.isfinite(q))):
+            raise InputError("JointPath: s and q must be finite")
+        if s.size > 1 and np.any(np.diff(s) <= 0):
+            i = int(np.argmax(np.diff(s) <= 0))
+            raise InputError(f"JointPath: expected strictly increasing s, got s[{i}]={s[i]} ≥ s[{i + 1}]")
+        if self.status not in STATUSES:
+            raise InputError(f"JointPath: status must be one of {STATUSES}, got {self.status!r}")
+        if self.status == "ok" and s.size < 2:
+            raise InputError("JointPath: a followable path needs at least 2 samples")
+        if self.kind not in ("line", "joint"):
+            raise InputError(f"JointPath: kind must be 'line' or 'joint', got {self.kind!r}")
+        s.setflags(write=False)
+        q.setflags(write=False)
+        object.__setattr__(self, "s", s)
+        object.__setattr__(self, "q", q)
+        if self.X_BT is not None:
+            X = np.array(self.X_BT, dtype=float)
+            if X.shape != (s.size, 4, 4):
+                raise InputError(f"JointPath.X_BT: expected shape ({s.size}, 4, 4), got {X.shape}")
+            X.setflags(write=False)
+            object.__setattr__(self, "X_BT", X)
+        if self.branch is not None:
+            b = np.array(self.branch, dtype=int).reshape(-1)
+            b.setflags(write=False)
+            object.__setattr__(self, "branch", b)
+        object.__setattr__(self, "warnings", tuple(self.warnings))
+        if s.size >= 2:
+            from scipy.interpolate import CubicSpline
+
+            bc = "not-a-knot" if s.size >= 4 else "natural"
+            if s.size == 2:
+                bc = "not-a-knot"  # two points: a straight line
+            object.__setattr__(self, "_spline", CubicSpline(s, q, axis=0, bc_type=bc))
+
+    # -- read-outs -----------------------------------------------------------
+    @property
+    def ok(self) -> bool:
+        """True when the path can be followed (status ``"ok"``)."""
+        return self.status == "ok"
+
+    @property
+    def s_start(self) -> float:
+        return float(self.s[0]) if self.s.size else 0.0
+
+    @property
+    def s_end(self) -> float:
+        return float(self.s[-1]) if self.s.size else 0.0
+
+    @property
+    def q_start(self) -> np.ndarray:
+        return self.q[0]
+
+    @property
+    def q_end(self) -> np.ndarray:
+        return self.q[-1]
+
+    def __len__(self) -> int:
+        return int(self.s.size)
+
+    def __repr__(self) -> str:
+        extra = f", reason={self.reason!r}" if self.reason else ""
+        return (
+            f"JointPath(kind={self.kind!r}, status={self.status!r}, n={len(self)}, "
+            f"s=[{self.s_start:.6g}, {self.s_end:.6g}]{extra})"
+        )
+
+    # -- evaluation ----------------------------------------------------------
+    def _check_spline(self):
+        if self._spline is None:
+            raise InputError(
+                f"JointPath ({self.status}): a path with {len(self)} sample(s) cannot be evaluated"
+            )
+
+    def __call__(self, s, nu: int = 0) -> np.ndarray:
+        """``q(s)`` (nu = 0), ``dq/ds`` (1) or ``d²q/ds²`` (2).
+
+        Parameters
+        ----------
+        s : float or array_like, shape (m,)
+            Path parameter(s); clamped to ``[s[0], s[-1]]``.
+
+        Returns
+        -------
+        ndarray, shape (6,) or (m, 6)
+            rad, rad per unit s, rad per unit s².
+        """
+        self._check_spline()
+        ss = np.clip(np.asarray(s, dtype=float), self.s[0], self.s[-1])
+        return self._spline(ss, nu)
+
+    def eval(self, s):
+        """``(q, dq/ds, d²q/ds²)`` at s; shapes as in :meth:`__call__`."""
+        return self(s, 0), self(s, 1), self(s, 2)
+
+    def tcp(self, robot, s) -> np.ndarray:
+        """TCP pose(s) X_BT (…, 4, 4) of the interpolated path at s, by forward kinematics."""
+        from drake6r.kinematics import flange_pose
+
+        return flange_pose(robot, self(s)) @ robot.X_FT

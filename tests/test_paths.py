@@ -1,0 +1,82 @@
+"""JointPath value, LineSegment geometry, SO(3) helpers."""
+
+import numpy as np
+import pytest
+from pydrake.common.eigen_geometry import AngleAxis
+from pydrake.math import RotationMatrix
+
+from drake6r.errors import InputError
+from drake6r.transforms import make_pose, rot_z
+from planners.paths import JointPath, LineSegment, so3_exp, so3_log
+
+
+def test_so3_exp_log_against_drake(rng):
+    for _ in range(50):
+        axis = rng.normal(size=3)
+        axis /= np.linalg.norm(axis)
+        angle = rng.uniform(0, np.pi - 1e-3)
+        R_drake = RotationMatrix(AngleAxis(angle, axis)).matrix()
+        np.testing.assert_allclose(so3_exp(angle * axis), R_drake, atol=1e-12)
+        np.testing.assert_allclose(so3_log(R_drake), angle * axis, atol=1e-9)
+
+
+def test_so3_log_near_pi_and_identity():
+    w = np.array([0.0, 0.0, np.pi - 1e-6])
+    np.testing.assert_allclose(so3_exp(so3_log(so3_exp(w))), so3_exp(w), atol=1e-9)
+    np.testing.assert_allclose(so3_log(np.eye(3)), 0.0)
+
+
+def test_line_segment_pose_at_and_deviation():
+    X0 = make_pose(np.eye(3), [0.5, 0.0, 0.3])
+    X1 = make_pose(rot_z(np.radians(40)), [0.5, 0.3, 0.3])
+    seg = LineSegment(X0, X1)
+    assert seg.length == pytest.approx(0.3)
+    assert seg.angle == pytest.approx(np.radians(40))
+    X = seg.pose_at(np.array([0.0, 0.15, 0.3]))
+    np.testing.assert_allclose(X[0], X0, atol=1e-12)
+    np.testing.assert_allclose(X[2], X1, atol=1e-12)
+    np.testing.assert_allclose(X[1][:3, 3], [0.5, 0.15, 0.3])
+    np.testing.assert_allclose(X[1][:3, :3], rot_z(np.radians(20)), atol=1e-12)
+    Xoff = X[1].copy()
+    Xoff[0, 3] += 0.002
+    dp, dth = seg.deviation(Xoff, 0.15)
+    assert dp == pytest.approx(0.002) and dth == pytest.approx(0.0, abs=1e-7)
+
+
+def test_rotation_only_segment_uses_angle():
+    X0 = make_pose(np.eye(3), [0.5, 0.0, 0.3])
+    X1 = make_pose(rot_z(0.5), [0.5, 0.0, 0.3])
+    seg = LineSegment(X0, X1)
+    assert seg.rotation_only and seg.s_end == pytest.approx(0.5)
+    np.testing.assert_allclose(seg.pose_at(0.25)[:3, :3], rot_z(0.25), atol=1e-12)
+
+
+def test_joint_path_spline_reproduces_cubic():
+    s = np.linspace(0, 1, 9)
+    c = np.arange(1, 7) / 10
+    q = np.outer(s**3, c) + np.outer(s, c)
+    path = JointPath(s, q)
+    ss = np.linspace(0, 1, 101)
+    np.testing.assert_allclose(path(ss), np.outer(ss**3 + ss, c), atol=1e-12)
+    np.testing.assert_allclose(path(ss, 1), np.outer(3 * ss**2 + 1, c), atol=1e-10)
+    np.testing.assert_allclose(path(ss, 2), np.outer(6 * ss, c), atol=1e-9)
+    assert path(0.5).shape == (6,)
+
+
+def test_joint_path_two_samples_is_straight():
+    path = JointPath([0.0, 1.0], [np.zeros(6), np.ones(6)])
+    np.testing.assert_allclose(path(0.25), 0.25)
+    np.testing.assert_allclose(path(0.25, 2), 0.0, atol=1e-12)
+
+
+def test_joint_path_validation():
+    with pytest.raises(InputError, match="increasing"):
+        JointPath([0.0, 0.0], np.zeros((2, 6)))
+    with pytest.raises(InputError, match=r"q \(n, 6\)"):
+        JointPath([0.0, 1.0], np.zeros((2, 5)))
+    with pytest.raises(InputError, match="finite"):
+        JointPath([0.0, 1.0], np.full((2, 6), np.nan))
+    failed = JointPath([0.0], np.zeros((1, 6)), status="unreachable", reason="no IK")
+    assert not failed.ok
+    with pytest.raises(InputError, match="cannot be evaluated"):
+        failed(0.0)
