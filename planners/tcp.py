@@ -1,0 +1,75 @@
+"""TCP velocity kinematics in numpy: Jacobians and tool speeds by central differences of FK.
+
+The forward kinematics is cheap and exact, so the Jacobian is taken by
+central differences (step 1e-6 rad, error ~1e-10) rather than derived per
+kinematic convention; it is tested against Drake's
+``CalcJacobianSpatialVelocity``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from drake6r.kinematics import flange_pose
+
+_H = 1e-6  # rad; central-difference step (truncation ~h², rounding ~eps/h)
+
+
+def tcp_poses(robot, q) -> np.ndarray:
+    """``X_BT`` (…, 4, 4) for q (…, 6), no input checks (fast path)."""
+    return flange_pose(robot, q) @ robot.X_FT
+
+
+def _vee_log_small(R) -> np.ndarray:
+    # Rotation vector of a small rotation (angle ≪ 1): the antisymmetric part is exact to O(θ³).
+    return 0.5 * np.stack(
+        [R[..., 2, 1] - R[..., 1, 2], R[..., 0, 2] - R[..., 2, 0], R[..., 1, 0] - R[..., 0, 1]], -1
+    )
+
+
+def tcp_twist(robot, q, qdot) -> tuple[np.ndarray, np.ndarray]:
+    """TCP angular and linear velocity ``(ω_BT, v_BT)`` in the base frame for joint rates ``qdot``.
+
+    Parameters
+    ----------
+    q : ndarray, shape (…, 6)
+        rad.
+    qdot : ndarray, shape (…, 6)
+        Joint velocity (rad/s), or ``dq/ds`` to get the TCP rates per unit s.
+
+    Returns
+    -------
+    omega : ndarray, shape (…, 3)
+        rad/s (or rad per unit s).
+    v : ndarray, shape (…, 3)
+        m/s (or m per unit s).
+    """
+    q = np.asarray(q, dtype=float)
+    qdot = np.asarray(qdot, dtype=float)
+    scale = np.maximum(np.max(np.abs(qdot), axis=-1, keepdims=True), 1e-300)
+    step = _H * qdot / scale
+    Xp = tcp_poses(robot, q + step)
+    Xm = tcp_poses(robot, q - step)
+    v = (Xp[..., :3, 3] - Xm[..., :3, 3]) / (2 * _H)
+    omega = _vee_log_small(Xp[..., :3, :3] @ np.swapaxes(Xm[..., :3, :3], -1, -2)) / (2 * _H)
+    return omega * scale, v * scale
+
+
+def tcp_jacobian(robot, q) -> np.ndarray:
+    """Geometric Jacobian of the TCP in the base frame, rows ``[ω; v]``.
+
+    Parameters
+    ----------
+    q : ndarray, shape (…, 6)
+        rad.
+
+    Returns
+    -------
+    ndarray, shape (…, 6, 6)
+        ``J`` with ``[ω_BT; v_BT] = J q̇`` (rad/s and m/s for q̇ in rad/s); the
+        linear part is the velocity of the TCP point.
+    """
+    q = np.asarray(q, dtype=float)
+    E = np.eye(6)
+    omega, v = tcp_twist(robot, q[..., None, :], np.broadcast_to(E, q.shape[:-1] + (6, 6)))
+    return np.concatenate([np.swapaxes(omega, -1, -2), np.swapaxes(v, -1, -2)], axis=-2)

@@ -1,0 +1,764 @@
+"""Time-optimal path parameterization (TOPP-RA) of joint paths under robot limits.
+
+``retime(robot, path, ...)`` finds the fastest ``s(t)`` along a
+:class:`~planners.paths.JointPath` subject to
+
+- joint velocity and acceleration limits of the model (with scale factors);
+- a cap on the TCP linear speed (m/s) and angular speed (rad/s), each a
+  constraint ``‖J q'(s)‖² ṡ² ≤ v²`` on ``x = ṡ²`` (the weld travel speed);
+- optionally joint torque limits, ``τ = a(s) s̈ + b(s) ṡ² + c(s)`` from Drake
+  inverse dynamics on the plant (gravity included), the plant built once per
+  call;
+
+with the ``toppra`` package (seidel solver).  The profile is the constant-
+acceleration one between gridpoints (toppra's ``ParametrizeConstAccel``;
+toppra's default spline output overshoots acceleration limits by 5–9 %): the
+trajectory's exact source evaluates ``q(s(t))`` with that profile.
+
+TOPP-RA enforces constraints at gridpoints only.  ``retime`` therefore
+verifies the result densely (``verify_per_interval`` samples per gridpoint
+interval) and refines the grid where any limit is exceeded by more than
+``verify_tolerance``; the report gives peak use of every limit from that dense
+check, and the stretches where the TCP runs slower than commanded with the
+limit that binds there.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from drake6r.errors import InputError
+from planners.paths import JointPath
+from planners.tcp import tcp_twist
+from planners.trajectory import Trajectory
+
+log = logging.getLogger(__name__)
+
+TIMING_STATUSES = ("ok", "infeasible", "invalid_path", "zero_length")
+
+
+@dataclass(frozen=True)
+class SlowStretch:
+    """A stretch of path where the TCP runs slower than commanded.
+
+    Attributes
+    ----------
+    kind : {"ramp", "shortfall"}
+        ``"ramp"``: the acceleration at the start or the braking at the end of
+        the move.  ``"shortfall"``: the commanded speed cannot be held, e.g.
+        near a singularity.
+    s_start, s_end : float
+        Path parameter range (m, or rad for re-orientations).
+    t_start, t_end : float
+        Time range, s.
+    p_start, p_end : ndarray, shape (3,)
+        TCP positions at the ends of the stretch, m, base frame.
+    s_min : float
+        Where the speed is lowest.
+    p_min : ndarray, shape (3,)
+        TCP position there, m.
+    min_speed : float
+        Lowest TCP speed in the stretch (m/s, or rad/s for an angular cap).
+    commanded : float
+        The commanded speed cap.
+    limit : str
+        The limit that binds where the speed is lowest, e.g.
+        ``"joint_velocity[4]"`` (0-based joint index), ``"joint_acceleration[1]"``,
+        ``"joint_torque[2]"``.
+    """
+
+    kind: str
+    s_start: float
+    s_end: float
+    t_start: float
+    t_end: float
+    p_start: np.ndarray
+    p_end: np.ndarray
+    s_min: float
+    p_min: np.ndarray
+    min_speed: float
+    commanded: float
+    limit: str
+
+    @property
+    def shortfall(self) -> float:
+        """``1 − min_speed / commanded``, fraction."""
+        return 1.0 - self.min_speed / self.commanded
+
+    def describe(self) -> str:
+        p = ", ".join(f"{1000 * x:.1f}" for x in self.p_min)
+        return (
+            f"{self.kind}: s {self.s_start:.4g}..{self.s_end:.4g}, t {self.t_start:.3f}..{self.t_end:.3f} s, "
+            f"speed down to {self.min_speed:.4g} of {self.commanded:.4g} "
+            f"({100 * self.shortfall:.1f} % short) "
+            f"at s = {self.s_min:.4g}, TCP ({p}) mm, bound by {self.limit}"
+        )
+
+
+@dataclass(frozen=True, eq=False)
+class TimingReport:
+    """What a retiming achieved, from a dense check of the exact trajectory.
+
+    Attributes
+    ----------
+    duration : float
+        s.
+    peak_velocity, peak_acceleration : ndarray, shape (6,)
+        Peak ``|q̇_j| / v_max_j`` and ``|q̈_j| / a_max_j`` (fractions of the
+        *model* limits, before scaling).
+    peak_torque : ndarray, shape (6,) or None
+        Peak ``|τ_j| / τ_max_j`` when torque limits were applied.
+    peak_tcp_speed, peak_tcp_angular_speed : float or None
+        Peak TCP speed as a fraction of the cap, when a cap was set.
+    max_tcp_speed : float
+        Highest TCP linear speed, m/s.
+    max_tcp_angular_speed : float
+        Highest TCP angular speed, rad/s.
+    velocity_limits, acceleration_limits : ndarray, shape (6,)
+        The limits applied (scaled), rad/s and rad/s².
+    torque_limits : ndarray, shape (6,) or None
+        N·m, when applied.
+    tcp_speed, tcp_angular_speed : float or None
+        Caps applied, m/s and rad/s.
+    slow_stretches : tuple of SlowStretch
+        Where the TCP runs below the commanded speed (ramps and shortfalls).
+    gridpoints : int
+        Number of TOPP-RA gridpoints.
+    refinements : int
+        Grid refinements needed to pass the dense check.
+    worst_excess : float
+        Largest ``use − 1`` of any applied limit on the dense check (≤ 0 when
+        no limit is exceeded), fraction.
+    warnings : tuple of str
+    """
+
+    duration: float
+    peak_velocity: np.ndarray
+    peak_acceleration: np.ndarray
+    peak_torque: np.ndarray | None
+    peak_tcp_speed: float | None
+    peak_tcp_angular_speed: float | None
+    max_tcp_speed: float
+    max_tcp_angular_speed: float
+    velocity_limits: np.ndarray
+    acceleration_limits: np.ndarray
+    torque_limits: np.ndarray | None
+    tcp_speed: float | None
+    tcp_angular_speed: float | None
+    slow_stretches: tuple[SlowStretch, ...] = ()
+    gridpoints: int = 0
+    refinements: int = 0
+    worst_excess: float = 0.0
+    warnings: tuple[str, ...] = ()
+
+    @property
+    def shortfalls(self) -> tuple[SlowStretch, ...]:
+        """The slow stretches that are not start/end ramps."""
+        return tuple(st for st in self.slow_stretches if st.kind == "shortfall")
+
+    @property
+    def speed_kept(self) -> bool:
+        """True when the commanded TCP speed is held everywhere but the ramps."""
+        return not self.shortfalls
+
+    def summary(self) -> str:
+        lines = [f"duration {self.duration:.4f} s, {self.gridpoints} gridpoints"]
+        lines.append("peak joint velocity use  " + " ".join(f"{x:.3f}" for x in self.peak_velocity))
+        lines.append("peak joint accel use     " + " ".join(f"{x:.3f}" for x in self.peak_acceleration))
+        if self.peak_torque is not None:
+            lines.append("peak joint torque use    " + " ".join(f"{x:.3f}" for x in self.peak_torque))
+        if self.peak_tcp_speed is not None:
+            lines.append(f"peak TCP speed use {self.peak_tcp_speed:.4f} of {self.tcp_speed} m/s")
+        if self.peak_tcp_angular_speed is not None:
+            lines.append(
+                f"peak TCP angular speed use {self.peak_tcp_angular_speed:.4f} "
+                f"of {self.tcp_angular_speed} rad/s"
+            )
+        lines += [st.describe() for st in self.slow_stretches]
+        lines += [f"warning: {w}" for w in self.warnings]
+        return "\n".join(lines)
+
+
+@dataclass(frozen=True, eq=False)
+class TimingResult:
+    """Outcome of :func:`retime`.
+
+    Attributes
+    ----------
+    status : str
+        ``"ok"``; ``"infeasible"`` (no parameterization satisfies the limits);
+        ``"invalid_path"`` (the path itself has a failed status);
+        ``"zero_length"`` (nothing moves: the trajectory holds the start).
+    reason : str
+        Why, with the location (s, TCP position, joint), when not ok.
+    trajectory : Trajectory or None
+        The timed motion (for ``"zero_length"`` a one-sample trajectory at
+        rest); None only when the status says there is none.
+    report : TimingReport or None
+    s_fail : float or None
+        Path parameter where the parameterization fails.
+    joint : int or None
+        0-based joint concerned by the failure, when one is.
+    """
+
+    status: str
+    reason: str = ""
+    trajectory: Trajectory | None = None
+    report: TimingReport | None = None
+    s_fail: float | None = None
+    joint: int | None = None
+    path: JointPath | None = field(default=None, repr=False)
+
+    @property
+    def ok(self) -> bool:
+        return self.status == "ok"
+
+
+# -- the s(t) profile and its exact evaluation -------------------------------
+@dataclass(frozen=True, eq=False)
+class Profile:
+    """Constant-acceleration profile between gridpoints: ``ṡ² `` linear in s on each interval.
+
+    Attributes
+    ----------
+    ss : ndarray (N+1,)  gridpoints
+    sd : ndarray (N+1,)  ṡ at gridpoints
+    u : ndarray (N,)     s̈ on each interval
+    ts : ndarray (N+1,)  times of the gridpoints, s
+    """
+
+    ss: np.ndarray
+    sd: np.ndarray
+    u: np.ndarray
+    ts: np.ndarray
+
+    @staticmethod
+    def from_velocities(ss, sd, t0: float = 0.0) -> Profile:
+        ss = np.asarray(ss, dtype=float)
+        sd = np.maximum(np.asarray(sd, dtype=float), 0.0)
+        ds = np.diff(ss)
+        x = sd**2
+        u = 0.5 * (x[1:] - x[:-1]) / ds
+        dt = 2.0 * ds / (sd[1:] + sd[:-1])
+        ts = t0 + np.concatenate([[0.0], np.cumsum(dt)])
+        return Profile(ss, sd, u, ts)
+
+    def state(self, t) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(s, ṡ, s̈)`` at times t (m,), clamped to the profile's range."""
+        t = np.clip(np.asarray(t, dtype=float), self.ts[0], self.ts[-1])
+        i = np.clip(np.searchsorted(self.ts, t, side="right") - 1, 0, self.u.size - 1)
+        tau = t - self.ts[i]
+        u = self.u[i]
+        s = np.minimum(self.ss[i] + self.sd[i] * tau + 0.5 * u * tau**2, self.ss[i + 1])
+        sd = np.maximum(self.sd[i] + u * tau, 0.0)
+        # Hold still before the start and after the end.
+        at_rest = (t >= self.ts[-1]) & (self.sd[-1] == 0.0)
+        return s, sd, np.where(at_rest, 0.0, u)
+
+
+def _joint_motion(path: JointPath, prof: Profile, t):
+    s, sd, sdd = prof.state(t)
+    q, dq, ddq = path.eval(s)
+    return q, dq * sd[:, None], ddq * (sd**2)[:, None] + dq * sdd[:, None], s
+
+
+# -- toppra constraints --------------------------------------------------------
+def _make_constraints(ta, path_q, gridpoints, vlim, alim, vbound_tcp, abc_torque, tau_lim):
+    """toppra constraint objects; velocity caps as x-bounds, torques as canonical linear."""
+    import toppra.constraint as tc
+
+    constraints = [tc.JointVelocityConstraint(vlim), tc.JointAccelerationConstraint(alim)]
+    # Interpolation discretization couples neighbouring gridpoints: tighter between them.
+    constraints[1].set_discretization_type(tc.DiscretizationType.Interpolation)
+
+    if vbound_tcp is not None:
+
+        class _XBound(tc.LinearConstraint):
+            def __init__(self, xmax):
+                super().__init__()
+                self.dof = 6
+                self._xmax = xmax
+
+            def compute_constraint_params(self, path, gp, *args, **kwargs):
+                xb = np.zeros((len(gp), 2))
+                xb[:, 1] = np.interp(gp, gridpoints, self._xmax)
+                return None, None, None, None, None, None, xb
+
+        constraints.append(_XBound(vbound_tcp))
+
+    if abc_torque is not None:
+        a_t, b_t, c_t = abc_torque
+
+        class _Torque(tc.LinearConstraint):
+            def __init__(self):
+                super().__init__()
+                self.dof = 6
+                self.identical = True
+                self.set_discretization_type(tc.DiscretizationType.Interpolation)
+
+            def compute_constraint_params(self, path, gp, *args, **kwargs):
+                F = np.vstack([np.eye(6), -np.eye(6)])
+                g = np.concatenate([tau_lim, tau_lim])
+                return a_t, b_t, c_t, F, g, None, None
+
+        constraints.append(_Torque())
+    return constraints
+
+
+class _ToppraPath:
+    """Adapter from JointPath to toppra's geometric-path protocol."""
+
+    def __init__(self, path: JointPath):
+        import toppra.interpolator as ti
+
+        # Subclass lazily so that toppra is imported only when retiming.
+        class _P(ti.AbstractGeometricPath):
+            def __init__(self, p):
+                self._p = p
+
+            def __call__(self, s, order=0):
+                return self._p(s, order)
+
+            @property
+            def dof(self):
+                return 6
+
+            @property
+            def path_interval(self):
+                return np.array([self._p.s_start, self._p.s_end])
+
+        self.path = _P(path)
+
+
+# -- limits and dense checks ---------------------------------------------------
+def _scaled_limits(robot, velocity_scale, acceleration_scale):
+    for name, v in (("velocity_scale", velocity_scale), ("acceleration_scale", acceleration_scale)):
+        if not np.isfinite(v) or v <= 0.0 or v > 1.0:
+            raise InputError(f"retime: expected 0 < {name} ≤ 1, got {v!r}")
+    return robot.limits.velocity * velocity_scale, robot.limits.acceleration * acceleration_scale
+
+
+def _check_cap(name, v):
+    if v is None:
+        return None
+    v = float(v)
+    if not np.isfinite(v) or v <= 0.0:
+        raise InputError(f"retime: expected {name} > 0 (or None for no cap), got {v!r}")
+    return v
+
+
+def _uses(robot, q, qd, qdd, tau, vlim, alim, tau_lim, v_cap, w_cap):
+    """Per-sample use (fraction) of each limit: dict name -> (m, k) array."""
+    uses = {"joint_velocity": np.abs(qd) / vlim, "joint_acceleration": np.abs(qdd) / alim}
+    if tau is not None:
+        uses["joint_torque"] = np.abs(tau) / tau_lim
+    omega, v = tcp_twist(robot, q, qd)
+    speed = np.linalg.norm(v, axis=-1)
+    wspeed = np.linalg.norm(omega, axis=-1)
+    if v_cap is not None:
+        uses["tcp_speed"] = (speed / v_cap)[:, None]
+    if w_cap is not None:
+        uses["tcp_angular_speed"] = (wspeed / w_cap)[:, None]
+    return uses, speed, wspeed
+
+
+def _binding_names(uses, i):
+    best, name = -1.0, ""
+    for key, u in uses.items():
+        j = int(np.argmax(u[i]))
+        if u[i, j] > best:
+            best = u[i, j]
+            name = key if u.shape[1] == 1 else f"{key}[{j}]"
+    return name
+
+
+def _slow_stretches(path, prof, robot, uses, speed, commanded, slow_tol, s_grid, q_grid):
+    slow = speed < commanded * (1.0 - slow_tol)
+    n = slow.size
+    if not slow.any():
+        return ()
+    names = [_binding_names({k: v for k, v in uses.items() if not k.startswith("tcp")}, i) for i in range(n)]
+    accel_like = np.array([nm.startswith(("joint_acceleration", "joint_torque")) for nm in names])
+    kinds = np.full(n, "", dtype=object)
+    kinds[slow] = "shortfall"
+    # Ramps: the accelerating prefix and braking suffix (speed monotonic, acceleration-type limit).
+    i = 0
+    while i < n and slow[i] and (accel_like[i] or i == 0) and (i == 0 or speed[i] >= speed[i - 1] - 1e-12):
+        kinds[i] = "ramp"
+        i += 1
+    i = n - 1
+    while (
+        i >= 0
+        and slow[i]
+        and (accel_like[i] or i == n - 1)
+        and (i == n - 1 or speed[i] >= speed[i + 1] - 1e-12)
+    ):
+        kinds[i] = "ramp"
+        i -= 1
+    from planners.tcp import tcp_poses
+
+    p = tcp_poses(robot, q_grid)[:, :3, 3]
+    out = []
+    i = 0
+    while i < n:
+        if not kinds[i]:
+            i += 1
+            continue
+        k = kinds[i]
+        j = i
+        while j + 1 < n and kinds[j + 1] == k:
+            j += 1
+        m = i + int(np.argmin(speed[i : j + 1]))
+        limit = names[m]
+        if k == "ramp":
+            # A ramp is bounded by what limits the acceleration; the slow ends
+            # themselves are at rest, so look where it accelerates hardest.
+            acc = [n for n in names[i : j + 1] if n.startswith(("joint_acceleration", "joint_torque"))]
+            limit = max(set(acc), key=acc.count) if acc else limit
+            # The ramp reaches the commanded speed at the next (previous) gridpoint.
+            i, j = max(i - 1, 0), min(j + 1, n - 1)
+        out.append(
+            SlowStretch(
+                kind=k,
+                s_start=float(s_grid[i]),
+                s_end=float(s_grid[j]),
+                t_start=float(prof.ts[i]),
+                t_end=float(prof.ts[j]),
+                p_start=p[i],
+                p_end=p[j],
+                s_min=float(s_grid[m]),
+                p_min=p[m],
+                min_speed=float(speed[m]),
+                commanded=float(commanded),
+                limit=limit,
+            )
+        )
+        i = j + 1
+    return tuple(out)
+
+
+def _initial_grid(path: JointPath, n_min: int) -> np.ndarray:
+    s = path.s
+    if s.size - 1 >= n_min:
+        return s.copy()
+    # Uniform grid merged with the path's knots (the spline's q'' changes there).
+    g = np.union1d(np.linspace(s[0], s[-1], n_min + 1), s)
+    keep = np.concatenate([[True], np.diff(g) > 1e-9 * (s[-1] - s[0])])
+    return g[keep]
+
+
+def _refine(grid: np.ndarray, bad_intervals: np.ndarray) -> np.ndarray:
+    mids = 0.5 * (grid[bad_intervals] + grid[bad_intervals + 1])
+    return np.union1d(grid, mids)
+
+
+def _location(robot, path, s) -> str:
+    from planners.tcp import tcp_poses
+
+    p = tcp_poses(robot, path(s))[:3, 3]
+    return f"s = {s:.6g}, TCP ({', '.join(f'{1000 * x:.1f}' for x in p)}) mm"
+
+
+def retime(
+    robot,
+    path: JointPath,
+    *,
+    tcp_speed: float | None = None,
+    tcp_angular_speed: float | None = None,
+    velocity_scale: float = 1.0,
+    acceleration_scale: float = 1.0,
+    torque_limits: bool = False,
+    torque_scale: float = 1.0,
+    sd_start: float = 0.0,
+    sd_end: float = 0.0,
+    gridpoints: int | np.ndarray | None = None,
+    dt: float | None = None,
+    t0: float = 0.0,
+    verify_per_interval: int = 10,
+    verify_tolerance: float = 0.001,
+    max_refinements: int = 4,
+    slow_tolerance: float = 0.005,
+    with_torques: bool | None = None,
+    plant=None,
+) -> TimingResult:
+    """Time-optimal timing of a joint path under joint, TCP-speed and torque limits (TOPP-RA).
+
+    Parameters
+    ----------
+    robot : Robot
+    path : JointPath
+        A followable path (``path.ok``).
+    tcp_speed : float, optional
+        Cap on the TCP linear speed, m/s (the weld travel speed).
+    tcp_angular_speed : float, optional
+        Cap on the TCP angular speed, rad/s.
+    velocity_scale, acceleration_scale : float
+        Fractions (0, 1] of the model's joint velocity / acceleration limits.
+    torque_limits : bool
+        Also limit joint torques (Drake inverse dynamics, gravity included) to
+        ``torque_scale`` × the model's effort limits.
+    sd_start, sd_end : float
+        Path speed ṡ at the ends (units of s per second); 0 = at rest.
+    gridpoints : int or array_like, optional
+        Number of gridpoint intervals, or the grid itself (s values spanning
+        the path).  Default: the path's samples, at least 100 intervals.
+    dt : float, optional
+        Sample the returned trajectory at this period (e.g. 0.004 s);
+        default: the gridpoint times.
+    t0 : float
+        Start time of the trajectory, s.
+    verify_per_interval : int
+        Dense-check samples per gridpoint interval (≥ 1).
+    verify_tolerance : float
+        Allowed excess of any limit on the dense check before the grid is
+        refined there, fraction.
+    max_refinements : int
+        Grid refinements before giving up refining (the report then says how
+        much a limit is exceeded).
+    slow_tolerance : float
+        A TCP speed below ``(1 − slow_tolerance) × tcp_speed`` counts as slow.
+    with_torques : bool, optional
+        Fill ``trajectory.tau`` (default: when ``torque_limits``).
+    plant : RobotPlant, optional
+        A plant of this robot to reuse (otherwise built once per call when
+        torques are needed).
+
+    Returns
+    -------
+    TimingResult
+        ``status``/``reason``; ``trajectory`` (exact source attached);
+        ``report`` (:class:`TimingReport`).
+
+    Raises
+    ------
+    InputError
+        Bad options (non-positive caps or scales, negative end speeds, a grid
+        that does not span the path).
+    """
+    if not isinstance(path, JointPath):
+        raise InputError(f"retime: expected a JointPath, got {type(path).__name__}")
+    vlim, alim = _scaled_limits(robot, float(velocity_scale), float(acceleration_scale))
+    v_cap = _check_cap("tcp_speed", tcp_speed)
+    w_cap = _check_cap("tcp_angular_speed", tcp_angular_speed)
+    for name, v in (("sd_start", sd_start), ("sd_end", sd_end)):
+        if not np.isfinite(v) or v < 0:
+            raise InputError(f"retime: expected {name} ≥ 0 (path speed at the end), got {v!r}")
+    if verify_per_interval < 1:
+        raise InputError(f"retime: expected verify_per_interval ≥ 1, got {verify_per_interval}")
+    if with_torques is None:
+        with_torques = bool(torque_limits)
+
+    if path.status == "zero_length" or (path.ok and np.all(np.ptp(path.q, axis=0) == 0.0)):
+        q0 = path.q[0] if len(path) else np.zeros(6)
+        z = np.zeros((1, 6))
+        traj = Trajectory([t0], q0[None, :], z, z)
+        return TimingResult("zero_length", "zero-length move: nothing to time", traj, path=path)
+    if not path.ok:
+        return TimingResult(
+            "invalid_path", f"the path cannot be followed ({path.status}): {path.reason}", path=path
+        )
+
+    tau_lim = None
+    rp = plant
+    if torque_limits or with_torques:
+        if not np.isfinite(torque_scale) or torque_scale <= 0 or torque_scale > 1:
+            raise InputError(f"retime: expected 0 < torque_scale ≤ 1, got {torque_scale!r}")
+        if rp is None:
+            from drake6r.plant import build_plant
+
+            rp = build_plant(robot, collision=False)
+        tau_lim = robot.limits.effort * torque_scale if torque_limits else None
+
+    if gridpoints is None:
+        grid = _initial_grid(path, 100)
+    elif np.ndim(gridpoints) == 0:
+        n = int(gridpoints)
+        if n < 2:
+            raise InputError(f"retime: expected at least 2 gridpoint intervals, got {n}")
+        grid = np.linspace(path.s_start, path.s_end, n + 1)
+    else:
+        grid = np.asarray(gridpoints, dtype=float)
+        if grid.ndim != 1 or grid.size < 3 or np.any(np.diff(grid) <= 0):
+            raise InputError("retime: gridpoints must be an increasing array of at least 3 s values")
+        if abs(grid[0] - path.s_start) > 1e-12 or abs(grid[-1] - path.s_end) > 1e-12:
+            raise InputError(
+                f"retime: gridpoints must span the path [{path.s_start}, {path.s_end}], "
+                f"got [{grid[0]}, {grid[-1]}]"
+            )
+        grid = grid.copy()
+        grid[0], grid[-1] = path.s_start, path.s_end
+
+    refinements = 0
+    while True:
+        res = _solve(
+            robot,
+            path,
+            grid,
+            vlim,
+            alim,
+            v_cap,
+            w_cap,
+            rp if torque_limits else None,
+            tau_lim,
+            sd_start,
+            sd_end,
+        )
+        if isinstance(res, TimingResult):
+            return res
+        prof = res
+        # Dense check on the exact motion.
+        m = verify_per_interval
+        frac = np.arange(m) / m
+        t_dense = (prof.ts[:-1, None] + frac[None, :] * np.diff(prof.ts)[:, None]).reshape(-1)
+        t_dense = np.append(t_dense, prof.ts[-1])
+        q, qd, qdd, _ = _joint_motion(path, prof, t_dense)
+        tau = rp.inverse_dynamics(q, qd, qdd) if tau_lim is not None else None
+        uses, speed, wspeed = _uses(robot, q, qd, qdd, tau, vlim, alim, tau_lim, v_cap, w_cap)
+        worst = np.max([np.max(u) for u in uses.values()], initial=0.0)
+        if worst <= 1.0 + verify_tolerance or refinements >= max_refinements:
+            break
+        over = np.zeros(t_dense.size, dtype=bool)
+        for u in uses.values():
+            over |= np.any(u > 1.0 + verify_tolerance, axis=1)
+        k = np.flatnonzero(over)
+        bad = np.unique(np.clip(np.minimum(k, k - 1 + (k % m != 0)) // m, 0, grid.size - 2))
+        bad = np.unique(
+            np.concatenate([bad, np.clip(bad - 1, 0, None), np.clip(bad + 1, None, grid.size - 2)])
+        )
+        grid = _refine(grid, bad)
+        refinements += 1
+        log.debug("retime: refining %d intervals (worst use %.4f)", bad.size, worst)
+
+    # Uses relative to the *model* limits for the report.
+    model_v, model_a = robot.limits.velocity, robot.limits.acceleration
+    warnings = []
+    if worst > 1.0 + verify_tolerance:
+        warnings.append(
+            f"a limit is exceeded by {100 * (worst - 1):.2f} % between gridpoints after {refinements} "
+            "refinements; pass more gridpoints"
+        )
+
+    # Per-gridpoint uses for slow-stretch analysis.
+    # At each gridpoint the interval's own s̈ (the last gridpoint takes the last interval's).
+    qg, dqg, ddqg = path.eval(prof.ss)
+    ug = np.append(prof.u, prof.u[-1])
+    qdg = dqg * prof.sd[:, None]
+    qddg = ddqg * (prof.sd**2)[:, None] + dqg * ug[:, None]
+    taug = rp.inverse_dynamics(qg, qdg, qddg) if tau_lim is not None else None
+    uses_g, speed_g, wspeed_g = _uses(robot, qg, qdg, qddg, taug, vlim, alim, tau_lim, v_cap, w_cap)
+    stretches = ()
+    if v_cap is not None and not (path.segment is not None and path.segment.rotation_only):
+        stretches = _slow_stretches(path, prof, robot, uses_g, speed_g, v_cap, slow_tolerance, prof.ss, qg)
+    elif w_cap is not None:
+        stretches = _slow_stretches(path, prof, robot, uses_g, wspeed_g, w_cap, slow_tolerance, prof.ss, qg)
+    for st in stretches:
+        if st.kind == "shortfall":
+            warnings.append("TCP slower than commanded: " + st.describe())
+            log.warning("retime: %s", warnings[-1])
+
+    report = TimingReport(
+        duration=float(prof.ts[-1] - prof.ts[0]),
+        peak_velocity=np.max(np.abs(qd), axis=0) / model_v,
+        peak_acceleration=np.max(np.abs(qdd), axis=0) / model_a,
+        peak_torque=(np.max(np.abs(tau), axis=0) / robot.limits.effort) if tau is not None else None,
+        peak_tcp_speed=float(np.max(speed) / v_cap) if v_cap is not None else None,
+        peak_tcp_angular_speed=float(np.max(wspeed) / w_cap) if w_cap is not None else None,
+        max_tcp_speed=float(np.max(speed)),
+        max_tcp_angular_speed=float(np.max(wspeed)),
+        velocity_limits=vlim,
+        acceleration_limits=alim,
+        torque_limits=tau_lim,
+        tcp_speed=v_cap,
+        tcp_angular_speed=w_cap,
+        slow_stretches=stretches,
+        gridpoints=int(grid.size),
+        refinements=refinements,
+        worst_excess=float(worst - 1.0),
+        warnings=tuple(warnings),
+    )
+
+    prof = Profile(prof.ss, prof.sd, prof.u, prof.ts + t0)
+
+    def source(tt, _path=path, _prof=prof):
+        q_, qd_, qdd_, _ = _joint_motion(_path, _prof, tt)
+        return q_, qd_, qdd_
+
+    t_out = prof.ts
+    if dt is not None:
+        dt = float(dt)
+        if not np.isfinite(dt) or dt <= 0:
+            raise InputError(f"retime: expected dt > 0 s, got {dt!r}")
+        k = int(np.floor((prof.ts[-1] - prof.ts[0]) / dt + 1e-9))
+        t_out = prof.ts[0] + dt * np.arange(k + 1)
+        if prof.ts[-1] - t_out[-1] > 1e-9:
+            t_out = np.append(t_out, prof.ts[-1])
+    qo, qdo, qddo = source(t_out)
+    tau_o = rp.inverse_dynamics(qo, qdo, qddo) if with_torques else None
+    traj = Trajectory(t_out, qo, qdo, qddo, tau_o, source=source)
+    return TimingResult("ok", "", traj, report, path=path)
+
+
+def _solve(robot, path, grid, vlim, alim, v_cap, w_cap, rp, tau_lim, sd_start, sd_end):
+    """One TOPP-RA solve on ``grid``: a Profile, or a TimingResult saying why not."""
+    import toppra as ta
+    import toppra.algorithm as algo
+
+    q, dq, ddq = path.eval(grid)
+    # TCP rates per unit s: ‖v_s‖² x ≤ v_cap², ‖ω_s‖² x ≤ w_cap².
+    xmax = None
+    if v_cap is not None or w_cap is not None:
+        omega_s, v_s = tcp_twist(robot, q, dq)
+        xmax = np.full(grid.size, np.inf)
+        with np.errstate(divide="ignore"):
+            if v_cap is not None:
+                xmax = np.minimum(xmax, v_cap**2 / np.sum(v_s**2, axis=-1))
+            if w_cap is not None:
+                xmax = np.minimum(xmax, w_cap**2 / np.sum(omega_s**2, axis=-1))
+        xmax = np.minimum(xmax, 1e12)
+    abc = None
+    if rp is not None:
+        zero = np.zeros_like(q)
+        c = rp.inverse_dynamics(q, zero, zero)
+        a = rp.inverse_dynamics(q, zero, dq) - c
+        b = rp.inverse_dynamics(q, dq, ddq) - c
+        over = np.abs(c) > tau_lim
+        if np.any(over):
+            i, j = np.argwhere(over)[0]
+            return TimingResult(
+                "infeasible",
+                f"holding torque {c[i, j]:.1f} N·m on joint {j + 1} exceeds its limit "
+                f"{tau_lim[j]:.1f} N·m at {_location(robot, path, grid[i])}",
+                s_fail=float(grid[i]),
+                joint=int(j),
+                path=path,
+            )
+        abc = (a, b, c)
+    constraints = _make_constraints(ta, q, grid, vlim, alim, xmax, abc, tau_lim)
+    tpath = _ToppraPath(path).path
+    inst = algo.TOPPRA(
+        constraints, tpath, gridpoints=grid, solver_wrapper="seidel", parametrizer="ParametrizeConstAccel"
+    )
+    sdd, sd, _v, K = inst.compute_parameterization(sd_start, sd_end, return_data=True)
+    code = inst.problem_data.return_code
+    if sd is None or np.any(~np.isfinite(sd)):
+        bad = np.flatnonzero(np.any(~np.isfinite(K), axis=1)) if K is not None else np.array([], int)
+        if bad.size:
+            i = int(bad.max())
+            where = _location(robot, path, grid[i])
+            reason = f"no admissible path speed at {where} (controllable set empty, toppra {code})"
+            s_fail = float(grid[i])
+        elif K is not None and (sd_start**2 > K[0, 1] + 1e-9):
+            reason = (
+                f"start path speed {sd_start} exceeds the largest controllable "
+                f"{np.sqrt(max(K[0, 1], 0)):.4g} "
+                f"at {_location(robot, path, grid[0])} (toppra {code})"
+            )
+            s_fail = float(grid[0])
+        else:
+            reason = f"TOPP-RA failed (toppra {code})"
+            s_fail = None
+        return TimingResult("infeasible", reason, s_fail=s_fail, path=path)
+    return Profile.from_velocities(grid, sd)

@@ -1,0 +1,167 @@
+"""Dense verification of a timed trajectory against limits and a Cartesian segment.
+
+TOPP-RA enforces its constraints at gridpoints only; this module samples the
+exact trajectory between its samples (``per_interval`` points per interval)
+and measures every limit and the TCP's deviation from the segment it should
+follow.  ``retime`` uses the same measurements for its report; tests and the
+benchmark call :func:`check_motion` directly.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from drake6r.errors import InputError
+from planners.paths import LineSegment, so3_exp
+from planners.tcp import tcp_poses, tcp_twist
+
+
+@dataclass(frozen=True, eq=False)
+class MotionCheck:
+    """Peak use of each limit on a dense resampling (fractions; None when not checked).
+
+    Attributes
+    ----------
+    samples : int
+    velocity, acceleration : ndarray (6,)
+        Peak ``|q̇_j| / v_j`` and ``|q̈_j| / a_j``.
+    torque : ndarray (6,) or None
+    tcp_speed, tcp_angular_speed : float or None
+        Peak TCP speed / cap.
+    max_tcp_speed, max_tcp_angular_speed : float
+        m/s and rad/s.
+    position_deviation, orientation_deviation : float or None
+        Largest distance from the segment (m) and orientation error from the
+        slerp orientation (rad), when a segment was given.
+    worst : float
+        Largest use of any limit checked.
+    """
+
+    samples: int
+    velocity: np.ndarray
+    acceleration: np.ndarray
+    torque: np.ndarray | None
+    tcp_speed: float | None
+    tcp_angular_speed: float | None
+    max_tcp_speed: float
+    max_tcp_angular_speed: float
+    position_deviation: float | None
+    orientation_deviation: float | None
+    worst: float
+
+
+def dense_times(t: np.ndarray, per_interval: int) -> np.ndarray:
+    """``per_interval`` equally spaced times in each interval of ``t`` (n,), plus ``t[-1]``."""
+    t = np.asarray(t, dtype=float)
+    if t.size < 2:
+        return t.copy()
+    frac = np.arange(per_interval) / per_interval
+    out = (t[:-1, None] + frac[None, :] * np.diff(t)[:, None]).reshape(-1)
+    return np.append(out, t[-1])
+
+
+def segment_deviation(segment: LineSegment, X_BT: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Geometric deviation of TCP poses (m, 4, 4) from a segment, without knowing s.
+
+    Position: distance to the segment (to the point for a re-orientation).
+    Orientation: angle to the slerp orientation at the projected fraction
+    (for a re-orientation: to the nearest orientation on the geodesic,
+    searched on a fine grid).
+
+    Returns
+    -------
+    dp : ndarray (m,), m
+    dtheta : ndarray (m,), rad
+    """
+    X_BT = np.asarray(X_BT, dtype=float)
+    p = X_BT[:, :3, 3]
+    a, b = segment.X_start[:3, 3], segment.X_goal[:3, 3]
+    R0 = segment.X_start[:3, :3]
+    if not segment.rotation_only:
+        d = b - a
+        u = np.clip(((p - a) @ d) / (d @ d), 0.0, 1.0)
+        dp = np.linalg.norm(p - (a + u[:, None] * d), axis=-1)
+        R_ref = R0 @ so3_exp(u[:, None] * segment._w)
+        R_err = np.swapaxes(R_ref, -1, -2) @ X_BT[:, :3, :3]
+        cos = np.clip((np.trace(R_err, axis1=-2, axis2=-1) - 1.0) / 2.0, -1.0, 1.0)
+        return dp, np.arccos(cos)
+    dp = np.linalg.norm(p - a, axis=-1)
+    u = np.linspace(0.0, 1.0, 2001)
+    R_geo = R0 @ so3_exp(u[:, None] * segment._w)  # (k, 3, 3)
+    # trace(R_geoᵀ R) for every pair (m, k)
+    tr = np.einsum("kij,mij->mk", R_geo, X_BT[:, :3, :3])
+    cos = np.clip((np.max(tr, axis=1) - 1.0) / 2.0, -1.0, 1.0)
+    return dp, np.arccos(cos)
+
+
+def check_motion(
+    robot,
+    trajectory,
+    *,
+    per_interval: int = 10,
+    velocity_limits=None,
+    acceleration_limits=None,
+    torque_limits=None,
+    tcp_speed: float | None = None,
+    tcp_angular_speed: float | None = None,
+    segment: LineSegment | None = None,
+    plant=None,
+) -> MotionCheck:
+    """Measure a trajectory densely against limits (and a segment).
+
+    Parameters
+    ----------
+    robot : Robot
+    trajectory : Trajectory
+    per_interval : int
+        Samples per interval between the trajectory's samples (≥ 1).
+    velocity_limits, acceleration_limits : array_like (6,), optional
+        rad/s, rad/s²; default the model's.
+    torque_limits : array_like (6,), optional
+        N·m; torques are computed (Drake inverse dynamics) only when given.
+    tcp_speed, tcp_angular_speed : float, optional
+        Caps, m/s and rad/s.
+    segment : LineSegment, optional
+        The line the TCP must follow.
+    plant : RobotPlant, optional
+        Reused for torques.
+
+    Returns
+    -------
+    MotionCheck
+    """
+    if per_interval < 1:
+        raise InputError(f"check_motion: expected per_interval ≥ 1, got {per_interval}")
+    vlim = robot.limits.velocity if velocity_limits is None else np.asarray(velocity_limits, float)
+    alim = (
+        robot.limits.acceleration if acceleration_limits is None else np.asarray(acceleration_limits, float)
+    )
+    t = dense_times(trajectory.t, per_interval)
+    q, qd, qdd = trajectory.at(t)
+    vel = np.max(np.abs(qd), axis=0) / vlim
+    acc = np.max(np.abs(qdd), axis=0) / alim
+    worst = max(np.max(vel), np.max(acc))
+    torque = None
+    if torque_limits is not None:
+        if plant is None:
+            from drake6r.plant import build_plant
+
+            plant = build_plant(robot, collision=False)
+        tau = plant.inverse_dynamics(q, qd, qdd)
+        torque = np.max(np.abs(tau), axis=0) / np.asarray(torque_limits, float)
+        worst = max(worst, np.max(torque))
+    omega, v = tcp_twist(robot, q, qd)
+    speed = float(np.max(np.linalg.norm(v, axis=-1)))
+    wspeed = float(np.max(np.linalg.norm(omega, axis=-1)))
+    use_v = speed / tcp_speed if tcp_speed is not None else None
+    use_w = wspeed / tcp_angular_speed if tcp_angular_speed is not None else None
+    for u in (use_v, use_w):
+        if u is not None:
+            worst = max(worst, u)
+    dp = dth = None
+    if segment is not None:
+        dps, dths = segment_deviation(segment, tcp_poses(robot, q))
+        dp, dth = float(np.max(dps)), float(np.max(dths))
+    return MotionCheck(t.size, vel, acc, torque, use_v, use_w, speed, wspeed, dp, dth, float(worst))

@@ -1,0 +1,260 @@
+"""TOPP-RA retiming: limits on dense resampling, Drake's Toppra cross-check, statuses."""
+
+import numpy as np
+import pytest
+
+import drake6r
+from drake6r.errors import InputError
+from planners.paths import JointPath
+from planners.tcp import tcp_jacobian
+from planners.timing import Profile, retime
+from planners.verify import check_motion
+
+SLACK = 1.005  # the issue's bound: no limit exceeded by more than 0.5 % on dense resampling
+
+
+@pytest.fixture(scope="module")
+def hk6r_plant(hk6r_module):
+    return drake6r.build_plant(hk6r_module, collision=False)
+
+
+@pytest.fixture(scope="module")
+def hk6r_module():
+    return drake6r.load_robot("hk6r")
+
+
+def _curved_path(robot, n=25):
+    # A smooth joint-space curve through comfortable configurations.
+    q0 = np.radians([-30, 10, 90, 20, 60, -40])
+    q1 = np.radians([40, -15, 60, -40, 30, 80])
+    s = np.linspace(0.0, 1.0, n)
+    bump = np.radians([10, 15, -20, 30, 25, -10])
+    q = q0 + s[:, None] * (q1 - q0) + np.sin(np.pi * s)[:, None] * bump
+    return JointPath(s, q)
+
+
+def _drake_duration(robot, plant, path, grid, *, vlim, alim, tcp_speed=None):
+    from pydrake.multibody.optimization import Toppra
+    from pydrake.trajectories import PiecewisePolynomial
+
+    # The same spline as Drake's path: cubic Hermite with the spline's knot derivatives is that spline.
+    pp = PiecewisePolynomial.CubicHermite(path.s, path.q.T, path(path.s, 1).T)
+    toppra = Toppra(pp, plant.plant, np.asarray(grid))
+    toppra.AddJointVelocityLimit(-vlim, vlim)
+    toppra.AddJointAccelerationLimit(-alim, alim)
+    if tcp_speed is not None:
+        toppra.AddFrameTranslationalSpeedLimit(plant.tcp_frame, tcp_speed)
+    s_traj = toppra.SolvePathParameterization()
+    assert s_traj is not None
+    return s_traj.end_time() - s_traj.start_time()
+
+
+def test_ptp_limits_hold_on_dense_resampling(hk6r_module):
+    robot = hk6r_module
+    q0 = np.radians([0, 20, 100, 0, 60, 0])
+    q1 = np.radians([60, -10, 60, 90, -30, 120])
+    res = retime(robot, JointPath([0.0, 1.0], [q0, q1]), velocity_scale=0.8, acceleration_scale=0.5)
+    assert res.ok, res.reason
+    chk = check_motion(
+        robot,
+        res.trajectory,
+        per_interval=10,
+        velocity_limits=0.8 * robot.limits.velocity,
+        acceleration_limits=0.5 * robot.limits.acceleration,
+    )
+    assert chk.worst <= SLACK
+    # Time-optimal: some limit is reached.
+    assert chk.worst >= 0.99
+    # Start and end at rest, at the path's ends.
+    q, qd, _ = res.trajectory.at(np.array([res.trajectory.t0, res.trajectory.tf]))
+    np.testing.assert_allclose(q, [q0, q1], atol=1e-12)
+    np.testing.assert_allclose(qd, 0.0, atol=1e-12)
+    assert res.report.duration == pytest.approx(res.trajectory.duration)
+
+
+def test_ptp_duration_matches_bang_bang_hand_value(hk6r_module):
+    # One joint moving d = 2 rad from rest to rest, limits v, a: t = d/v + v/a when d > v²/a
+    # (trapezoid); a 0.5 rad move is a triangle, t = 2 sqrt(d/a).
+    robot = hk6r_module
+    v, a = robot.limits.velocity[0], robot.limits.acceleration[0]
+    for d, expected in ((2.0, 2.0 / v + v / a), (0.5, 2 * np.sqrt(0.5 / a))):
+        q0, q1 = np.zeros(6), np.zeros(6)
+        q0[0], q1[0] = -d / 2, d / 2
+        res = retime(robot, JointPath([0.0, 1.0], [q0, q1]), gridpoints=400)
+        assert res.report.duration == pytest.approx(expected, rel=2e-3)
+
+
+def test_duration_matches_drake_toppra(hk6r_module, hk6r_plant):
+    robot = hk6r_module
+    path = _curved_path(robot)
+    grid = np.linspace(0, 1, 301)
+    vlim, alim = 0.9 * robot.limits.velocity, 0.7 * robot.limits.acceleration
+    ours = retime(robot, path, gridpoints=grid, velocity_scale=0.9, acceleration_scale=0.7)
+    assert ours.ok
+    drake = _drake_duration(robot, hk6r_plant, path, grid, vlim=vlim, alim=alim)
+    assert ours.report.duration == pytest.approx(drake, rel=0.01)
+
+
+def test_tcp_speed_cap_matches_drake_and_holds(hk6r_module, hk6r_plant):
+    robot = hk6r_module
+    path = _curved_path(robot)
+    grid = np.linspace(0, 1, 301)
+    ours = retime(robot, path, gridpoints=grid, tcp_speed=0.25)
+    assert ours.ok
+    drake = _drake_duration(
+        robot,
+        hk6r_plant,
+        path,
+        grid,
+        vlim=robot.limits.velocity,
+        alim=robot.limits.acceleration,
+        tcp_speed=0.25,
+    )
+    assert ours.report.duration == pytest.approx(drake, rel=0.01)
+    chk = check_motion(robot, ours.trajectory, per_interval=10, tcp_speed=0.25)
+    assert chk.worst <= SLACK
+    assert chk.tcp_speed >= 0.99  # the cap binds
+    # Independent TCP speed: Drake's Jacobian at a few dense samples.
+    from pydrake.multibody.tree import JacobianWrtVariable
+
+    plant = hk6r_plant.plant
+    ctx = plant.CreateDefaultContext()
+    t = np.linspace(ours.trajectory.t0, ours.trajectory.tf, 41)
+    q, qd, _ = ours.trajectory.at(t)
+    for k in range(t.size):
+        hk6r_plant.set_positions(ctx, q[k])
+        J = plant.CalcJacobianTranslationalVelocity(
+            ctx,
+            JacobianWrtVariable.kQDot,
+            hk6r_plant.tcp_frame,
+            np.zeros(3),
+            plant.world_frame(),
+            plant.world_frame(),
+        )
+        assert np.linalg.norm(J @ qd[k]) <= 0.25 * SLACK
+
+
+def test_tcp_jacobian_against_drake(hk6r_module, hk6r_plant, rng):
+    from pydrake.multibody.tree import JacobianWrtVariable
+
+    robot = hk6r_module
+    plant = hk6r_plant.plant
+    ctx = plant.CreateDefaultContext()
+    from conftest import random_configurations
+
+    qs = random_configurations(robot, 20, rng)
+    J_ours = tcp_jacobian(robot, qs)
+    R_WB = robot.X_WB[:3, :3]
+    for q, J in zip(qs, J_ours, strict=True):
+        hk6r_plant.set_positions(ctx, q)
+        J_d = plant.CalcJacobianSpatialVelocity(
+            ctx,
+            JacobianWrtVariable.kQDot,
+            hk6r_plant.tcp_frame,
+            np.zeros(3),
+            hk6r_plant.base_frame,
+            hk6r_plant.base_frame,
+        )
+        np.testing.assert_allclose(J, J_d, atol=1e-7)
+    assert R_WB.shape == (3, 3)
+
+
+def test_torque_limits_bind_and_hold(hk6r_module, hk6r_plant):
+    robot = hk6r_module
+    path = _curved_path(robot)
+    free = retime(robot, path, with_torques=True, plant=hk6r_plant)
+    peak_free = np.max(np.abs(free.trajectory.tau), axis=0) / robot.limits.effort
+    # Scale the torque limits below what the free motion uses (but above holding torque).
+    scale = float(np.max(peak_free)) * 0.7
+    res = retime(robot, path, torque_limits=True, torque_scale=scale, plant=hk6r_plant)
+    if not res.ok:
+        pytest.fail(res.reason)
+    assert res.report.duration > free.report.duration
+    chk = check_motion(
+        robot, res.trajectory, per_interval=10, torque_limits=scale * robot.limits.effort, plant=hk6r_plant
+    )
+    assert chk.worst <= SLACK
+    assert np.max(chk.torque) >= 0.98
+    # Torques on the trajectory are Drake's inverse dynamics of its samples.
+    tr = res.trajectory
+    np.testing.assert_allclose(tr.tau, hk6r_plant.inverse_dynamics(tr.q, tr.qd, tr.qdd), rtol=1e-9, atol=1e-9)
+
+
+def test_torque_infeasible_names_joint_and_place(hk6r_module, hk6r_plant):
+    robot = hk6r_module
+    res = retime(robot, _curved_path(robot), torque_limits=True, torque_scale=0.01, plant=hk6r_plant)
+    assert res.status == "infeasible"
+    assert res.trajectory is None
+    assert "holding torque" in res.reason and "joint" in res.reason and "s = " in res.reason
+    assert res.joint is not None and res.s_fail is not None
+
+
+def test_start_speed_not_controllable(hk6r_module):
+    robot = hk6r_module
+    res = retime(robot, _curved_path(robot), sd_start=100.0)
+    assert res.status == "infeasible"
+    assert "start path speed" in res.reason or "no admissible" in res.reason
+
+
+def test_nonzero_end_speed(hk6r_module):
+    robot = hk6r_module
+    res = retime(robot, _curved_path(robot), sd_start=0.2, sd_end=0.3)
+    assert res.ok
+    sd0 = np.linalg.norm(res.trajectory.qd[0]) / np.linalg.norm(res.path(0.0, 1))
+    sd1 = np.linalg.norm(res.trajectory.qd[-1]) / np.linalg.norm(res.path(1.0, 1))
+    assert sd0 == pytest.approx(0.2, rel=1e-6) and sd1 == pytest.approx(0.3, rel=1e-3)
+
+
+def test_profile_matches_toppra_const_accel_parametrizer():
+    import toppra
+
+    ss = np.linspace(0, 2, 11)
+    sd = np.abs(np.sin(ss)) + 0.1
+    prof = Profile.from_velocities(ss, sd)
+    path = toppra.SplineInterpolator(ss, np.outer(ss, np.ones(6)))
+    ref = toppra.parametrizer.ParametrizeConstAccel(path, ss, sd)
+    assert prof.ts[-1] == pytest.approx(ref.duration, rel=1e-12)
+    t = np.linspace(0, prof.ts[-1], 50)
+    s, _, _ = prof.state(t)
+    np.testing.assert_allclose(s, ref(t)[:, 0], atol=1e-9)
+
+
+def test_trajectory_is_exact_and_sampled(hk6r_module):
+    robot = hk6r_module
+    path = _curved_path(robot)
+    res = retime(robot, path, dt=0.004)
+    tr = res.trajectory
+    np.testing.assert_allclose(np.diff(tr.t)[:-1], 0.004, atol=1e-12)
+    # Exact source: positions lie on the path; velocity = numerical derivative of position.
+    t = np.linspace(tr.t0, tr.tf, 500)
+    q, qd, _ = tr.at(t)
+    h = 1e-6
+    qp, _, _ = tr.at(np.clip(t + h, tr.t0, tr.tf))
+    qm, _, _ = tr.at(np.clip(t - h, tr.t0, tr.tf))
+    inner = (t > tr.t0 + h) & (t < tr.tf - h)
+    np.testing.assert_allclose(((qp - qm) / (2 * h))[inner], qd[inner], atol=1e-5)
+
+
+def test_statuses_zero_length_and_invalid(hk6r_module):
+    robot = hk6r_module
+    q = np.radians([0, 20, 100, 0, 60, 0])
+    res = retime(robot, JointPath([0.0, 1.0], [q, q]))
+    assert res.status == "zero_length" and res.trajectory.duration == 0.0
+    failed = JointPath([0.0], [q], status="unreachable", reason="goal out of reach")
+    res = retime(robot, failed)
+    assert res.status == "invalid_path" and "out of reach" in res.reason
+
+
+def test_bad_options_raise(hk6r_module):
+    robot = hk6r_module
+    path = _curved_path(robot)
+    with pytest.raises(InputError, match="velocity_scale"):
+        retime(robot, path, velocity_scale=0.0)
+    with pytest.raises(InputError, match="tcp_speed"):
+        retime(robot, path, tcp_speed=-1.0)
+    with pytest.raises(InputError, match="sd_start"):
+        retime(robot, path, sd_start=np.nan)
+    with pytest.raises(InputError, match="JointPath"):
+        retime(robot, np.zeros((3, 6)))
+    with pytest.raises(InputError, match="span"):
+        retime(robot, path, gridpoints=np.linspace(0, 0.5, 10))
