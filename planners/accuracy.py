@@ -1,0 +1,500 @@
+"""Motion accuracy of a simulated trajectory: how far from the seam the torch really runs.
+
+From a :class:`~planners.simulation.SimulationResult` (simulated and planned
+joint motion and TCP poses on one time grid) this module measures
+
+- the TCP's deviation from the planned path (same-time distance) and the
+  orientation error, overall;
+- per seam (a LIN move's exact straight segment and its time window): the
+  perpendicular distance of the TCP from the seam line, max and RMS, the
+  along-track lag, the orientation error, and the travel speed along the
+  seam, planned against simulated;
+- joint tracking errors and the time each drive spends in torque saturation.
+
+It is numpy only; the plots import matplotlib when called.  All positions
+are in the robot base frame B, metres; the report's text table prints mm,
+mm/s, degrees and mrad.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from drake6r.errors import InputError
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True, eq=False)
+class Seam:
+    """A straight seam: the exact line a LIN move follows and when it is on it.
+
+    Parameters
+    ----------
+    p_start, p_end : array_like, shape (3,)
+        Seam end points, base frame, m (distinct).
+    t_start, t_end : float
+        Time window of the move in the trajectory, s (``t_start < t_end``).
+    name : str
+        Label for reports ("seam 1" when empty).
+    speed : float, optional
+        Commanded travel speed, m/s, when known.
+    """
+
+    p_start: np.ndarray
+    p_end: np.ndarray
+    t_start: float
+    t_end: float
+    name: str = ""
+    speed: float | None = None
+
+    def __post_init__(self):
+        for attr in ("p_start", "p_end"):
+            p = np.array(getattr(self, attr), dtype=float)
+            if p.shape != (3,) or not np.all(np.isfinite(p)):
+                raise InputError(f"Seam {self.name!r}: expected {attr} a finite point of shape (3,), "
+                                 f"got {np.asarray(getattr(self, attr)).shape}")
+            p.setflags(write=False)
+            object.__setattr__(self, attr, p)
+        if np.linalg.norm(self.p_end - self.p_start) < 1e-9:
+            raise InputError(f"Seam {self.name!r}: start and end coincide; a seam needs a length")
+        t0, t1 = float(self.t_start), float(self.t_end)
+        if not (np.isfinite(t0) and np.isfinite(t1) and t0 < t1):
+            raise InputError(f"Seam {self.name!r}: expected t_start < t_end, got {t0!r}, {t1!r}")
+        object.__setattr__(self, "t_start", t0)
+        object.__setattr__(self, "t_end", t1)
+
+    @classmethod
+    def from_segment(cls, segment, t_start, t_end, *, name: str = "", speed=None) -> Seam:
+        """A seam from a LIN move's exact segment (anything with ``X_start``, ``X_goal`` (4, 4))."""
+        return cls(np.asarray(segment.X_start)[:3, 3], np.asarray(segment.X_goal)[:3, 3],
+                   t_start, t_end, name=name, speed=speed)
+
+    @property
+    def length(self) -> float:
+        """m."""
+        return float(np.linalg.norm(self.p_end - self.p_start))
+
+    @property
+    def direction(self) -> np.ndarray:
+        """Unit vector (3,) from start to end."""
+        return (self.p_end - self.p_start) / self.length
+
+    def arc_position(self, p) -> np.ndarray:
+        """Distance along the seam from its start of the projection of points ``p`` (..., 3), m."""
+        return (np.asarray(p, dtype=float) - self.p_start) @ self.direction
+
+    def line_distance(self, p) -> np.ndarray:
+        """Perpendicular distance of points ``p`` (..., 3) from the seam's line, m."""
+        r = np.asarray(p, dtype=float) - self.p_start
+        along = r @ self.direction
+        return np.linalg.norm(r - along[..., None] * self.direction, axis=-1)
+
+
+def as_seams(seams) -> tuple[Seam, ...]:
+    """Coerce seams: Seam objects, or ``(p_start, p_end, t_start, t_end)`` tuples, or dicts of those keys."""
+    if seams is None:
+        return ()
+    out = []
+    for i, s in enumerate(seams):
+        if isinstance(s, Seam):
+            seam = s
+        elif isinstance(s, dict):
+            try:
+                seam = Seam(**s)
+            except TypeError as exc:
+                raise InputError(f"seam {i}: expected keys p_start, p_end, t_start, t_end "
+                                 f"(name, speed optional), got {sorted(s)}") from exc
+        elif isinstance(s, (tuple, list)) and len(s) == 4:
+            seam = Seam(*s)
+        else:
+            raise InputError(f"seam {i}: expected a Seam, a dict or a (p_start, p_end, t_start, t_end) "
+                             f"tuple, got {type(s).__name__}")
+        if not seam.name:
+            object.__setattr__(seam, "name", f"seam {i + 1}")
+        out.append(seam)
+    return tuple(out)
+
+
+@dataclass(frozen=True, eq=False)
+class SeamAccuracy:
+    """Accuracy on one seam.  Distances m, speeds m/s, angles rad.
+
+    Attributes
+    ----------
+    name : str
+    t_start, t_end, length : float
+    n_samples : int
+        Simulation samples inside the seam's time window.
+    line_max, line_rms : float
+        Perpendicular distance of the simulated TCP from the exact seam line.
+    line_max_planned : float
+        The same for the planned TCP (what the planner's sampling allows).
+    path_max, path_rms : float
+        Distance of the simulated TCP from the planned TCP at the same time.
+    along_max : float
+        Largest along-track error (lead or lag), magnitude.
+    orientation_max, orientation_rms : float
+        Angle between simulated and planned tool orientation.
+    speed_planned, speed_simulated : float
+        Mean travel speed along the seam direction over the window.
+    speed_commanded : float or None
+        The seam's commanded speed, when known.
+    speed_error_max, speed_error_rms : float
+        Simulated minus planned travel speed, sample by sample.
+    t, s, line_deviation, speed_planned_profile, speed_simulated_profile : ndarray, shape (m,)
+        The profiles behind the figures (time s, arc position m, distance m, speeds m/s).
+    """
+
+    name: str
+    t_start: float
+    t_end: float
+    length: float
+    n_samples: int
+    line_max: float
+    line_rms: float
+    line_max_planned: float
+    path_max: float
+    path_rms: float
+    along_max: float
+    orientation_max: float
+    orientation_rms: float
+    speed_planned: float
+    speed_simulated: float
+    speed_commanded: float | None
+    speed_error_max: float
+    speed_error_rms: float
+    t: np.ndarray = field(repr=False)
+    s: np.ndarray = field(repr=False)
+    line_deviation: np.ndarray = field(repr=False)
+    speed_planned_profile: np.ndarray = field(repr=False)
+    speed_simulated_profile: np.ndarray = field(repr=False)
+
+
+@dataclass(frozen=True, eq=False)
+class AccuracyReport:
+    """Accuracy of a whole simulated trajectory.  Distances m, angles rad, times s.
+
+    Attributes
+    ----------
+    path_max, path_rms : float
+        Simulated TCP to planned TCP at the same time, over the whole trajectory.
+    orientation_max, orientation_rms : float
+    joint_error_max, joint_error_rms : ndarray, shape (6,)
+        ``|q_sim − q_planned|`` per joint, rad.
+    peak_torque : ndarray, shape (6,)
+        Largest commanded ``|τ|`` (before saturation), N·m.
+    effort_limit : ndarray, shape (6,)
+        N·m.
+    saturation_time : ndarray, shape (6,)
+        Time each joint's command exceeded its limit (and was clipped), s.
+    duration : float
+        Simulated time, s.
+    seams : tuple of SeamAccuracy
+    joint_names : tuple of str
+    label : str
+        Controller and mismatch, for table headings.
+    """
+
+    path_max: float
+    path_rms: float
+    orientation_max: float
+    orientation_rms: float
+    joint_error_max: np.ndarray
+    joint_error_rms: np.ndarray
+    peak_torque: np.ndarray
+    effort_limit: np.ndarray
+    saturation_time: np.ndarray
+    duration: float
+    seams: tuple = ()
+    joint_names: tuple = tuple(f"joint_{i}" for i in range(1, 7))
+    label: str = ""
+
+    @property
+    def seam_line_max(self) -> float:
+        """Worst perpendicular seam deviation over all seams, m (NaN without seams)."""
+        return max((s.line_max for s in self.seams), default=float("nan"))
+
+    @property
+    def saturated(self) -> bool:
+        """True when any drive was driven into its torque limit."""
+        return bool(np.any(self.saturation_time > 0))
+
+    def as_dict(self) -> dict:
+        """Plain numbers (SI) for a JSON job report; profiles left out."""
+        def seam(s: SeamAccuracy) -> dict:
+            keys = ("name", "t_start", "t_end", "length", "n_samples", "line_max", "line_rms",
+                    "line_max_planned", "path_max", "path_rms", "along_max", "orientation_max",
+                    "orientation_rms", "speed_planned", "speed_simulated", "speed_commanded",
+                    "speed_error_max", "speed_error_rms")
+            return {k: getattr(s, k) for k in keys}
+
+        return {
+            "label": self.label,
+            "duration_s": self.duration,
+            "path_max_m": self.path_max,
+            "path_rms_m": self.path_rms,
+            "orientation_max_rad": self.orientation_max,
+            "orientation_rms_rad": self.orientation_rms,
+            "joint_error_max_rad": self.joint_error_max.tolist(),
+            "joint_error_rms_rad": self.joint_error_rms.tolist(),
+            "peak_torque_nm": self.peak_torque.tolist(),
+            "effort_limit_nm": self.effort_limit.tolist(),
+            "saturation_time_s": self.saturation_time.tolist(),
+            "seams": [seam(s) for s in self.seams],
+        }
+
+
+def _rms(x) -> float:
+    x = np.asarray(x, dtype=float)
+    return float(np.sqrt(np.mean(x**2))) if x.size else float("nan")
+
+
+def _max(x) -> float:
+    x = np.asarray(x, dtype=float)
+    return float(np.max(np.abs(x))) if x.size else float("nan")
+
+
+def rotation_errors(R_a, R_b) -> np.ndarray:
+    """Angle (...) in rad between rotations ``R_a``, ``R_b`` (..., 3, 3), accurate for small angles."""
+    R = np.swapaxes(R_a, -1, -2) @ R_b
+    # atan2 of |vee(R − Rᵀ)|/2 and (tr R − 1)/2 keeps precision near zero, where arccos does not.
+    s = 0.5 * np.linalg.norm(np.stack([R[..., 2, 1] - R[..., 1, 2], R[..., 0, 2] - R[..., 2, 0],
+                                       R[..., 1, 0] - R[..., 0, 1]], -1), axis=-1)
+    c = 0.5 * (np.trace(R, axis1=-2, axis2=-1) - 1.0)
+    return np.arctan2(s, c)
+
+
+def sample_weights(t) -> np.ndarray:
+    """Time (s) each sample of ``t`` (n,) stands for: half the spacing to each neighbour."""
+    t = np.asarray(t, dtype=float)
+    if t.size < 2:
+        return np.zeros(t.size)
+    dt = np.diff(t)
+    return 0.5 * (np.concatenate([[0.0], dt]) + np.concatenate([dt, [0.0]]))
+
+
+def _mean_speed(seam: Seam, t, p, v) -> float:
+    """Mean travel speed along the seam, m/s: displacement over the window (exact for any sampling)."""
+    if t.size < 2:
+        return float(v[0])
+    return float((seam.arc_position(p[-1]) - seam.arc_position(p[0])) / (t[-1] - t[0]))
+
+
+def analyse(result, seams=None, *, label: str = "") -> AccuracyReport:
+    """Accuracy report of a simulation.
+
+    Parameters
+    ----------
+    result : SimulationResult
+        Uses ``t`` (n,), ``q``, ``q_ref`` (n, 6), ``X_BT``, ``X_BT_ref`` (n, 4, 4),
+        ``v_BT``, ``v_BT_ref`` (n, 3), ``tau_demand`` (n, 6), ``effort_limit`` (6,)
+        and ``joint_names``.
+    seams : sequence of Seam (or see :func:`as_seams`), optional
+        The LIN seams to analyse; each seam's window must overlap the simulation.
+    label : str
+        Heading for the table.
+
+    Returns
+    -------
+    AccuracyReport
+    """
+    seams = as_seams(seams)
+    t = np.asarray(result.t, dtype=float)
+    p, p_ref = result.X_BT[:, :3, 3], result.X_BT_ref[:, :3, 3]
+    dist = np.linalg.norm(p - p_ref, axis=-1)
+    ang = rotation_errors(result.X_BT_ref[:, :3, :3], result.X_BT[:, :3, :3])
+    dq = np.abs(np.asarray(result.q) - np.asarray(result.q_ref))
+    demand = np.abs(np.asarray(result.tau_demand))
+    limit = np.asarray(result.effort_limit, dtype=float)
+    over = demand > limit * (1 + 1e-12)
+    w = sample_weights(t)
+    seam_reports = []
+    for seam in seams:
+        inside = (t >= seam.t_start - 1e-9) & (t <= seam.t_end + 1e-9)
+        if not inside.any():
+            raise InputError(f"{seam.name}: its window [{seam.t_start:.3f}, {seam.t_end:.3f}] s lies "
+                             f"outside the simulated time [{t[0]:.3f}, {t[-1]:.3f}] s")
+        u = seam.direction
+        d_line = seam.line_distance(p[inside])
+        v_plan = result.v_BT_ref[inside] @ u
+        v_sim = result.v_BT[inside] @ u
+        span = seam.t_end - seam.t_start
+        seam_reports.append(SeamAccuracy(
+            name=seam.name,
+            t_start=seam.t_start,
+            t_end=seam.t_end,
+            length=seam.length,
+            n_samples=int(inside.sum()),
+            line_max=_max(d_line),
+            line_rms=_rms(d_line),
+            line_max_planned=_max(seam.line_distance(p_ref[inside])),
+            path_max=_max(dist[inside]),
+            path_rms=_rms(dist[inside]),
+            along_max=_max((p[inside] - p_ref[inside]) @ u),
+            orientation_max=_max(ang[inside]),
+            orientation_rms=_rms(ang[inside]),
+            speed_planned=_mean_speed(seam, t[inside], p_ref[inside], v_plan),
+            speed_simulated=_mean_speed(seam, t[inside], p[inside], v_sim),
+            speed_commanded=seam.speed,
+            speed_error_max=_max(v_sim - v_plan),
+            speed_error_rms=_rms(v_sim - v_plan),
+            t=t[inside],
+            s=seam.arc_position(p[inside]),
+            line_deviation=d_line,
+            speed_planned_profile=v_plan,
+            speed_simulated_profile=v_sim,
+        ))
+        if span > 0 and inside.sum() < 3:
+            log.warning("%s: only %d simulation samples in its window", seam.name, inside.sum())
+    return AccuracyReport(
+        path_max=_max(dist),
+        path_rms=_rms(dist),
+        orientation_max=_max(ang),
+        orientation_rms=_rms(ang),
+        joint_error_max=dq.max(axis=0),
+        joint_error_rms=np.sqrt(np.mean(dq**2, axis=0)),
+        peak_torque=demand.max(axis=0),
+        effort_limit=limit,
+        saturation_time=(over * w[:, None]).sum(axis=0),
+        duration=float(t[-1] - t[0]),
+        seams=tuple(seam_reports),
+        joint_names=tuple(result.joint_names),
+        label=label,
+    )
+
+
+def format_accuracy_table(report: AccuracyReport) -> str:
+    """The report as a plain-text table (mm, mm/s, degrees, mrad, N·m), for a terminal or a log."""
+    mm, deg, mrad = 1e3, 180.0 / np.pi, 1e3
+    lines = []
+    title = "Simulated motion accuracy" + (f" — {report.label}" if report.label else "")
+    lines.append(title)
+    lines.append(
+        f"TCP vs planned path: max {report.path_max * mm:.4f} mm, RMS {report.path_rms * mm:.4f} mm; "
+        f"orientation max {report.orientation_max * deg:.4f}°, RMS {report.orientation_rms * deg:.4f}° "
+        f"over {report.duration:.2f} s"
+    )
+    if report.seams:
+        lines.append("")
+        head = (f"{'seam':<14}{'length':>9}{'line dev max':>14}{'line RMS':>10}{'path max':>10}"
+                f"{'lag max':>9}{'orient max':>12}{'speed plan':>12}{'speed sim':>11}{'speed err':>11}")
+        units = (f"{'':<14}{'mm':>9}{'mm':>14}{'mm':>10}{'mm':>10}{'mm':>9}{'deg':>12}"
+                 f"{'mm/s':>12}{'mm/s':>11}{'max mm/s':>11}")
+        lines += [head, units, "-" * len(head)]
+        for s in report.seams:
+            lines.append(
+                f"{s.name[:13]:<14}{s.length * mm:>9.1f}{s.line_max * mm:>14.4f}{s.line_rms * mm:>10.4f}"
+                f"{s.path_max * mm:>10.4f}{s.along_max * mm:>9.4f}{s.orientation_max * deg:>12.4f}"
+                f"{s.speed_planned * mm:>12.3f}{s.speed_simulated * mm:>11.3f}{s.speed_error_max * mm:>11.3f}"
+            )
+    lines.append("")
+    head = (f"{'joint':<10}{'track err max':>15}{'RMS':>9}{'peak |tau|':>12}{'limit':>9}{'use':>7}"
+            f"{'saturated':>11}")
+    units = f"{'':<10}{'mrad':>15}{'mrad':>9}{'N·m':>12}{'N·m':>9}{'%':>7}{'s':>11}"
+    lines += [head, units, "-" * len(head)]
+    for j in range(6):
+        lim = report.effort_limit[j]
+        use = 100 * report.peak_torque[j] / lim if np.isfinite(lim) else float("nan")
+        lines.append(
+            f"{report.joint_names[j]:<10}{report.joint_error_max[j] * mrad:>15.4f}"
+            f"{report.joint_error_rms[j] * mrad:>9.4f}{report.peak_torque[j]:>12.1f}{lim:>9.1f}"
+            f"{use:>7.0f}{report.saturation_time[j]:>11.3f}"
+        )
+    return "\n".join(lines)
+
+
+def plot_accuracy(result, out_dir, *, prefix: str = "simulation") -> list[Path]:
+    """Write the accuracy figures as PNG files.
+
+    - ``<prefix>_seam_deviation.png``: perpendicular distance from each seam
+      line against the position along the seam;
+    - ``<prefix>_speed.png``: planned and simulated TCP speed over time, the
+      seams shaded;
+    - ``<prefix>_joint_errors.png``: joint tracking errors over time;
+    - ``<prefix>_torques.png``: commanded torque as a share of each effort limit.
+
+    Parameters
+    ----------
+    result : SimulationResult
+    out_dir : str or os.PathLike
+        Created if missing.
+    prefix : str
+
+    Returns
+    -------
+    list of Path
+        The files written.
+    """
+    from matplotlib.figure import Figure  # no pyplot: no global state, no display needed
+
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    report = result.accuracy
+    paths = []
+    mm = 1e3
+
+    seams = report.seams
+    if seams:
+        fig = Figure(figsize=(8, 2.2 + 1.8 * len(seams)), layout="constrained")
+        axes = fig.subplots(len(seams), 1, squeeze=False)[:, 0]
+        for ax, s in zip(axes, seams, strict=True):
+            ax.plot(s.s * mm, s.line_deviation * mm, color="C3")
+            ax.set_title(f"{s.name}: max {s.line_max * mm:.4f} mm, RMS {s.line_rms * mm:.4f} mm", fontsize=9)
+            ax.set_ylabel("distance from seam (mm)")
+            ax.grid(alpha=0.3)
+        axes[-1].set_xlabel("position along seam (mm)")
+        fig.suptitle(f"TCP deviation from the seam line — {report.label}", fontsize=10)
+        paths.append(out / f"{prefix}_seam_deviation.png")
+        fig.savefig(paths[-1], dpi=110)
+
+    fig = Figure(figsize=(9, 4), layout="constrained")
+    ax = fig.subplots()
+    ax.plot(result.t, np.linalg.norm(result.v_BT_ref, axis=1) * mm, label="planned", color="C0")
+    ax.plot(result.t, np.linalg.norm(result.v_BT, axis=1) * mm, label="simulated", color="C1", ls="--")
+    for s in seams:
+        ax.axvspan(s.t_start, s.t_end, color="C2", alpha=0.12)
+        ax.text(0.5 * (s.t_start + s.t_end), 0.98, s.name, transform=ax.get_xaxis_transform(),
+                ha="center", va="top", fontsize=8)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("TCP speed (mm/s)")
+    ax.set_yscale("symlog", linthresh=10.0)
+    ax.grid(alpha=0.3)
+    ax.legend()
+    ax.set_title(f"Planned and simulated TCP speed — {report.label}", fontsize=10)
+    paths.append(out / f"{prefix}_speed.png")
+    fig.savefig(paths[-1], dpi=110)
+
+    fig = Figure(figsize=(9, 4), layout="constrained")
+    ax = fig.subplots()
+    err = (np.asarray(result.q) - np.asarray(result.q_ref)) * 1e3
+    for j in range(6):
+        ax.plot(result.t, err[:, j], label=result.joint_names[j])
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("q simulated − planned (mrad)")
+    ax.grid(alpha=0.3)
+    ax.legend(ncols=3, fontsize=8)
+    ax.set_title("Joint tracking error", fontsize=10)
+    paths.append(out / f"{prefix}_joint_errors.png")
+    fig.savefig(paths[-1], dpi=110)
+
+    fig = Figure(figsize=(9, 4), layout="constrained")
+    ax = fig.subplots()
+    use = np.asarray(result.tau_demand) / np.asarray(result.effort_limit)
+    for j in range(6):
+        ax.plot(result.t, 100 * use[:, j], label=result.joint_names[j])
+    for y in (-100, 100):
+        ax.axhline(y, color="k", lw=0.8, ls=":")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("commanded torque (% of limit)")
+    ax.grid(alpha=0.3)
+    ax.legend(ncols=3, fontsize=8)
+    ax.set_title("Commanded joint torque against the effort limits", fontsize=10)
+    paths.append(out / f"{prefix}_torques.png")
+    fig.savefig(paths[-1], dpi=110)
+    log.info("wrote %s", ", ".join(str(p) for p in paths))
+    return paths
