@@ -1,0 +1,443 @@
+"""Meshcat views of a robot: live in the browser, or as one offline HTML file.
+
+The one module of drake6r that touches Meshcat.  Meshcat listens on
+localhost only (``MeshcatParams.host``) on a free port and says its URL
+(:attr:`RobotView.url`).
+
+A :class:`RobotView` is the robot from :func:`drake6r.build_plant` in a
+diagram with Drake's ``MeshcatVisualizer``.  It can
+
+- show a configuration (:meth:`RobotView.show`);
+- record a timed trajectory as a Meshcat animation (:meth:`RobotView.animate`)
+  which plays, pauses and changes speed from Meshcat's "Animations" controls;
+- draw paths as tubes of cylinders (WebGL caps line width at 1 px), points
+  as spheres and translucent "ghost" arms (e.g. every IK solution);
+- export a self-contained HTML file (:meth:`RobotView.save_html`) that plays
+  offline.  Opening it as ``replay.html?t=12.5`` starts paused at 12.5 s.
+- jog the joints with Drake's ``JointSliders`` and a live TCP pose read-out
+  (:meth:`RobotView.jog`).
+
+Points are given in the robot base frame B (as :func:`drake6r.fk` returns
+them) and drawn in the world frame W through ``robot.X_WB``.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import tempfile
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+from drake6r.errors import InputError
+from drake6r.robot import Robot
+from drake6r.transforms import check_joints
+
+log = logging.getLogger(__name__)
+
+#: Colours (r, g, b, a) of the overlays; chosen apart from the robot's orange and greys.
+SEAM_COLOR = (0.10, 0.45, 0.95, 0.85)
+TRACE_COLOR = (0.10, 0.75, 0.30, 1.0)
+WAYPOINT_COLOR = (0.95, 0.85, 0.10, 1.0)
+GHOST_ALPHA = 0.25
+
+# Injected into the exported HTML: ``?t=SECONDS`` opens the animation paused at that time.
+_SEEK_SCRIPT = """
+<script>
+(function () {
+  var t = parseFloat(new URLSearchParams(window.location.search).get("t"));
+  if (!isFinite(t)) { return; }
+  function seek() {
+    var a = viewer.animator;
+    if (!a.actions.length) { setTimeout(seek, 50); return; }
+    a.pause();
+    a.seek(t);
+    a.display_progress(t);
+  }
+  window.addEventListener("load", seek);
+})();
+</script>
+"""
+
+
+def start_meshcat(*, port: int | None = None):
+    """A Meshcat server on localhost.
+
+    Parameters
+    ----------
+    port : int, optional
+        TCP port; by default Drake takes the first free one from 7000.
+
+    Returns
+    -------
+    pydrake.geometry.Meshcat
+        Its page is at ``meshcat.web_url()``.
+    """
+    from pydrake.geometry import Meshcat, MeshcatParams
+
+    params = MeshcatParams()
+    params.host = "localhost"
+    if port is not None:
+        if not 0 < int(port) < 65536:
+            raise InputError(f"Expected a TCP port in 1..65535, got {port!r}")
+        params.port = int(port)
+    meshcat = Meshcat(params)
+    log.info("Meshcat listening at %s", meshcat.web_url())
+    return meshcat
+
+
+def _rgba(color):
+    from pydrake.geometry import Rgba
+
+    c = tuple(float(v) for v in color)
+    if len(c) == 3:
+        c = (*c, 1.0)
+    if len(c) != 4:
+        raise InputError(f"Expected a colour (r, g, b) or (r, g, b, a) in 0..1, got {color!r}")
+    return Rgba(*c)
+
+
+def _points(points, name: str) -> np.ndarray:
+    p = np.asarray(points, dtype=float)
+    if p.ndim == 1:
+        p = p.reshape(1, -1)
+    if p.ndim != 2 or p.shape[1] != 3:
+        raise InputError(f"Expected {name} of shape (n, 3) in metres, got shape {p.shape}")
+    if not np.all(np.isfinite(p)):
+        raise InputError(f"Expected finite {name}, got NaN or inf")
+    return p
+
+
+def write_text_atomic(path, text: str) -> Path:
+    """Write ``text`` to ``path`` through a temporary file and a rename.
+
+    A reader never sees a half-written file, and a failure leaves no partial
+    output behind.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
+            f.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return path
+
+
+class RobotView:
+    """The robot in a Meshcat scene.
+
+    Parameters
+    ----------
+    robot : Robot
+    meshcat : pydrake.geometry.Meshcat, optional
+        Reuse a server; by default :func:`start_meshcat` starts one.
+    port : int, optional
+        Port for a new server.
+    frames_per_second : float
+        Frame rate of recorded animations.
+
+    Attributes
+    ----------
+    robot : Robot
+    meshcat : pydrake.geometry.Meshcat
+    plant : drake6r.plant.RobotPlant
+    diagram : pydrake.systems.framework.Diagram
+    """
+
+    def __init__(self, robot: Robot, *, meshcat=None, port: int | None = None,
+                 frames_per_second: float = 30.0, sliders: bool = False,
+                 on_tcp_pose: Callable[[np.ndarray], None] | None = None):
+        from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams, Role
+
+        from drake6r.plant import build_plant
+
+        if not (np.isfinite(frames_per_second) and frames_per_second > 0):
+            raise InputError(f"Expected frames_per_second > 0, got {frames_per_second!r}")
+        self.robot = robot
+        self._fps = float(frames_per_second)
+        self.meshcat = meshcat if meshcat is not None else start_meshcat(port=port)
+        self.plant = build_plant(robot, collision=False)
+        builder = self.plant.builder
+        params = MeshcatVisualizerParams()
+        params.role = Role.kIllustration
+        params.publish_period = 1.0 / frames_per_second
+        params.prefix = "robot"
+        self.visualizer = MeshcatVisualizer.AddToBuilder(
+            builder, self.plant.scene_graph, self.meshcat, params
+        )
+        self._sliders = None
+        if sliders:
+            self._sliders = self._add_sliders(builder, on_tcp_pose)
+        self.diagram = builder.Build()
+        self.context = self.diagram.CreateDefaultContext()
+        self._plant_context = self.plant.plant.GetMyMutableContextFromRoot(self.context)
+        self._ghosts = 0
+        self._set_camera()
+
+    # -- scene ---------------------------------------------------------------
+
+    @property
+    def url(self) -> str:
+        """The page of the live view, ``http://localhost:PORT``."""
+        return self.meshcat.web_url()
+
+    def _to_world(self, p_B: np.ndarray) -> np.ndarray:
+        X_WB = self.robot.X_WB
+        return p_B @ X_WB[:3, :3].T + X_WB[:3, 3]
+
+    def _set_camera(self):
+        # Look at the arm from the front-left, a little above the shoulder.
+        reach = _reach(self.robot)
+        target = self._to_world(np.array([[0.45 * reach, 0.0, 0.5 * reach]]))[0]
+        camera = self._to_world(np.array([[1.9 * reach, 1.6 * reach, 1.1 * reach]]))[0]
+        self.meshcat.SetCameraPose(camera, target)
+
+    def show(self, q) -> None:
+        """Draw the robot at configuration ``q`` (6,) in rad."""
+        self.plant.set_positions(self._plant_context, q)
+        self.visualizer.ForcedPublish(self.visualizer.GetMyContextFromRoot(self.context))
+
+    def tube(self, name: str, points, *, radius: float = 0.004, color=SEAM_COLOR) -> None:
+        """A polyline drawn as touching cylinders (and spheres at the joints).
+
+        Parameters
+        ----------
+        name : str
+            Scene path under ``/overlays``.
+        points : array_like, shape (n, 3)
+            Vertices in the base frame, metres.
+        radius : float
+            Tube radius in metres.
+        color : tuple
+            (r, g, b[, a]) in 0..1.
+        """
+        from pydrake.geometry import Cylinder, Sphere
+        from pydrake.math import RigidTransform, RotationMatrix
+
+        from drake6r.geometry import cylinder_rotation
+
+        p = self._to_world(_points(points, "points"))
+        rgba = _rgba(color)
+        path = f"/overlays/{name}"
+        self.meshcat.Delete(path)
+        k = 0
+        for a, b in zip(p[:-1], p[1:], strict=True):
+            length = float(np.linalg.norm(b - a))
+            if length < 1e-6:
+                continue
+            X = RigidTransform(RotationMatrix(cylinder_rotation(b - a)), 0.5 * (a + b))
+            self.meshcat.SetObject(f"{path}/segment_{k}", Cylinder(radius, length), rgba)
+            self.meshcat.SetTransform(f"{path}/segment_{k}", X)
+            k += 1
+        # Spheres at the corners keep the tube closed where it bends.
+        for j, c in enumerate(p[[0, -1]] if k < 2 else p):
+            self.meshcat.SetObject(f"{path}/joint_{j}", Sphere(radius), rgba)
+            self.meshcat.SetTransform(f"{path}/joint_{j}", RigidTransform(c))
+
+    def points(self, name: str, points, *, radius: float = 0.018, color=WAYPOINT_COLOR) -> None:
+        """Spheres at ``points`` (n, 3) in the base frame, metres."""
+        from pydrake.geometry import Sphere
+        from pydrake.math import RigidTransform
+
+        p = self._to_world(_points(points, "points"))
+        path = f"/overlays/{name}"
+        self.meshcat.Delete(path)
+        rgba = _rgba(color)
+        for j, c in enumerate(p):
+            self.meshcat.SetObject(f"{path}/{j}", Sphere(radius), rgba)
+            self.meshcat.SetTransform(f"{path}/{j}", RigidTransform(c))
+
+    def ghost(self, q, *, name: str | None = None, alpha: float = GHOST_ALPHA, color=None) -> str:
+        """A translucent copy of the arm at ``q`` (6,) rad, beside the animated robot.
+
+        Parameters
+        ----------
+        q : array_like, shape (6,)
+        name : str, optional
+            Scene path under ``/ghosts``; numbered by default.
+        alpha : float
+            Opacity in 0..1.
+        color : tuple, optional
+            (r, g, b) for every part; by default each part keeps its own colour.
+
+        Returns
+        -------
+        str
+            The scene path of the ghost.
+        """
+        from pydrake.geometry import Rgba
+        from pydrake.math import RigidTransform
+
+        q = check_joints(q)
+        if q.shape != (6,):
+            raise InputError(f"Expected one configuration q of shape (6,), got shape {q.shape}")
+        if not 0.0 <= alpha <= 1.0:
+            raise InputError(f"Expected alpha in 0..1, got {alpha!r}")
+        rp = self.plant
+        context = rp.plant.CreateDefaultContext()
+        rp.set_positions(context, q)
+        inspector = rp.scene_graph.model_inspector()
+        if name is None:
+            name = f"ghost_{self._ghosts}"
+            self._ghosts += 1
+        root = f"/ghosts/{name}"
+        self.meshcat.Delete(root)
+        for body in rp.plant.GetBodiesWeldedTo(rp.plant.world_body()) + self._moving_bodies():
+            X_WB = rp.plant.EvalBodyPoseInWorld(context, body)
+            for gid in rp.plant.GetVisualGeometriesForBody(body):
+                props = inspector.GetIllustrationProperties(gid)
+                base = props.GetPropertyOrDefault("phong", "diffuse", Rgba(0.8, 0.8, 0.8, 1.0))
+                rgb = color if color is not None else (base.r(), base.g(), base.b())
+                path = f"{root}/{inspector.GetName(gid).replace('::', '/')}"
+                self.meshcat.SetObject(path, inspector.GetShape(gid), Rgba(*rgb[:3], alpha))
+                X_BG = inspector.GetPoseInFrame(gid)
+                self.meshcat.SetTransform(path, RigidTransform(X_WB.GetAsMatrix4()) @ X_BG)
+        return root
+
+    def _moving_bodies(self):
+        plant = self.plant.plant
+        welded = {b.index() for b in plant.GetBodiesWeldedTo(plant.world_body())}
+        return [plant.get_body(i) for i in plant.GetBodyIndices(self.plant.model_instance)
+                if i not in welded]
+
+    # -- animation -------------------------------------------------------------
+
+    def animate(self, t, q) -> float:
+        """Record a trajectory as the scene's animation.
+
+        Parameters
+        ----------
+        t : array_like, shape (n,)
+            Times in s, non-decreasing.
+        q : array_like, shape (n, 6)
+            Joint positions in rad.
+
+        Returns
+        -------
+        float
+            The animation's duration in s.
+        """
+        t = np.asarray(t, dtype=float)
+        q = check_joints(q)
+        if t.ndim != 1 or q.shape != (len(t), 6) or len(t) == 0:
+            raise InputError(f"Expected t of shape (n,) and q of shape (n, 6), got {t.shape} and {q.shape}")
+        if not np.all(np.isfinite(t)) or np.any(np.diff(t) < 0):
+            raise InputError("Expected finite, non-decreasing times t")
+        t = t - t[0]
+        period = 1.0 / self._fps
+        # Resample on the animation's frame clock so that every frame is a state of the plan.
+        frames = np.arange(0.0, t[-1] + 0.5 * period, period)
+        q_frames = np.column_stack([np.interp(frames, t, q[:, j]) for j in range(6)])
+        vis_context = self.visualizer.GetMyContextFromRoot(self.context)
+        self.visualizer.DeleteRecording()
+        self.visualizer.StartRecording(set_transforms_while_recording=False)
+        for tk, qk in zip(frames, q_frames, strict=True):
+            self.context.SetTime(float(tk))
+            self.plant.set_positions(self._plant_context, qk)
+            self.visualizer.ForcedPublish(vis_context)
+        self.visualizer.StopRecording()
+        self.visualizer.PublishRecording()
+        # The robot stands at the start when the animation is not playing.
+        self.context.SetTime(0.0)
+        self.show(q_frames[0])
+        return float(frames[-1])
+
+
+    def static_html(self, *, seekable: bool = True) -> str:
+        """The scene as one self-contained HTML page (no server needed to view it)."""
+        html = self.meshcat.StaticHtml()
+        if seekable:
+            html = html.replace("</body>", _SEEK_SCRIPT + "</body>", 1)
+        return html
+
+    def save_html(self, path) -> Path:
+        """Write :meth:`static_html` to ``path`` (temporary file, then rename)."""
+        return write_text_atomic(path, self.static_html())
+
+    # -- jogging ---------------------------------------------------------------
+
+    def _add_sliders(self, builder, on_tcp_pose):
+        from pydrake.multibody.meshcat import JointSliders
+
+        sliders = builder.AddSystem(JointSliders(self.meshcat, self.plant.plant))
+        readout = builder.AddSystem(_tcp_readout(self.robot, self.meshcat, on_tcp_pose))
+        builder.Connect(self.plant.plant.get_state_output_port(self.plant.model_instance),
+                        readout.get_input_port())
+        return sliders
+
+    def jog(self, *, timeout: float | None = None, q=None) -> np.ndarray:
+        """Serve joint sliders and a live TCP read-out until Stop, Escape or ``timeout``.
+
+        Parameters
+        ----------
+        timeout : float, optional
+            Seconds; forever by default.
+        q : array_like, shape (6,), optional
+            Initial configuration in rad.
+
+        Returns
+        -------
+        ndarray, shape (6,)
+            The last configuration, rad.
+        """
+        if self._sliders is None:
+            raise InputError("This view has no joint sliders: create it with RobotView(..., sliders=True)")
+        if q is not None:
+            q = check_joints(q)
+            self._sliders.SetPositions(q)
+        return np.asarray(self._sliders.Run(self.diagram, timeout))
+
+
+def _reach(robot: Robot) -> float:
+    """A rough reach of the arm (m): base-to-TCP distance with the arm stretched."""
+    from drake6r.kinematics import flange_pose
+
+    X = flange_pose(robot, np.zeros(6)) @ robot.X_FT
+    return max(float(np.linalg.norm(X[:3, 3])), 0.5)
+
+
+def format_pose(X) -> tuple[str, str]:
+    """Two short lines: TCP position in mm and roll/pitch/yaw in degrees."""
+    from drake6r.rpy import rpy
+
+    p = np.asarray(X)[:3, 3] * 1000.0
+    r = np.degrees(rpy(X))
+    return (f"TCP {p[0]:.1f}, {p[1]:.1f}, {p[2]:.1f} mm",
+            f"RPY {r[0]:.1f}, {r[1]:.1f}, {r[2]:.1f} deg")
+
+
+def _tcp_readout(robot: Robot, meshcat, on_tcp_pose):
+    """A system that shows the TCP pose of the plant state it reads as two labels in Meshcat."""
+    from pydrake.systems.framework import EventStatus, LeafSystem
+
+    from drake6r.kinematics import flange_pose
+
+    class TcpReadout(LeafSystem):
+        def __init__(self):
+            super().__init__()
+            self.DeclareVectorInputPort("state", 12)
+            self.DeclareForcedPublishEvent(self._publish)
+            self._labels: tuple[str, ...] = ()
+
+        def _publish(self, context):
+            q = self.get_input_port().Eval(context)[:6]
+            X_BT = flange_pose(robot, q) @ robot.X_FT
+            labels = format_pose(X_BT)
+            if labels != self._labels:
+                # Meshcat has no text widget: the labels are buttons whose names are the read-out.
+                for old in self._labels:
+                    meshcat.DeleteButton(old)
+                for new in labels:
+                    meshcat.AddButton(new)
+                self._labels = labels
+                if on_tcp_pose is not None:
+                    on_tcp_pose(X_BT)
+            return EventStatus.Succeeded()
+
+    return TcpReadout()
