@@ -191,7 +191,8 @@ class AccuracyReport:
     effort_limit : ndarray, shape (6,)
         N·m.
     saturation_time : ndarray, shape (6,)
-        Time each joint's command exceeded its limit (and was clipped), s.
+        Time each joint's command exceeded its limit (and was clipped), s;
+        each sample's command counts until the next sample (it is held).
     duration : float
         Simulated time, s.
     seams : tuple of SeamAccuracy
@@ -269,15 +270,6 @@ def rotation_errors(R_a, R_b) -> np.ndarray:
     return np.arctan2(s, c)
 
 
-def sample_weights(t) -> np.ndarray:
-    """Time (s) each sample of ``t`` (n,) stands for: half the spacing to each neighbour."""
-    t = np.asarray(t, dtype=float)
-    if t.size < 2:
-        return np.zeros(t.size)
-    dt = np.diff(t)
-    return 0.5 * (np.concatenate([[0.0], dt]) + np.concatenate([dt, [0.0]]))
-
-
 def _mean_speed(seam: Seam, t, p, v) -> float:
     """Mean travel speed along the seam, m/s: displacement over the window (exact for any sampling)."""
     if t.size < 2:
@@ -312,7 +304,8 @@ def analyse(result, seams=None, *, label: str = "") -> AccuracyReport:
     demand = np.abs(np.asarray(result.tau_demand))
     limit = np.asarray(result.effort_limit, dtype=float)
     over = demand > limit * (1 + 1e-12)
-    w = sample_weights(t)
+    # Sample k's torque is held over [t_k, t_k+1) (zero-order hold): weight by the forward spacing.
+    w = np.append(np.diff(t), 0.0)
     seam_reports = []
     for seam in seams:
         inside = (t >= seam.t_start - 1e-9) & (t <= seam.t_end + 1e-9)
