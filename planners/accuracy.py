@@ -445,8 +445,9 @@ def plot_accuracy(result, out_dir, *, prefix: str = "simulation") -> list[Path]:
         paths.append(out / f"{prefix}_seam_deviation.png")
         fig.savefig(paths[-1], dpi=110)
 
-    fig = Figure(figsize=(9, 4), layout="constrained")
-    ax = fig.subplots()
+    fig = Figure(figsize=(9, 6.5 if seams else 4), layout="constrained")
+    axes = fig.subplots(2 if seams else 1, 1, squeeze=False)[:, 0]
+    ax = axes[0]
     ax.plot(result.t, np.linalg.norm(result.v_BT_ref, axis=1) * mm, label="planned", color="C0")
     ax.plot(result.t, np.linalg.norm(result.v_BT, axis=1) * mm, label="simulated", color="C1", ls="--")
     for s in seams:
@@ -455,10 +456,23 @@ def plot_accuracy(result, out_dir, *, prefix: str = "simulation") -> list[Path]:
                 ha="center", va="top", fontsize=8)
     ax.set_xlabel("time (s)")
     ax.set_ylabel("TCP speed (mm/s)")
-    ax.set_yscale("symlog", linthresh=10.0)
     ax.grid(alpha=0.3)
     ax.legend()
     ax.set_title(f"Planned and simulated TCP speed — {report.label}", fontsize=10)
+    if seams:
+        ax = axes[1]
+        for i, s in enumerate(seams):
+            ax.plot(s.t, s.speed_planned_profile * mm, color="C0", label="planned" if i == 0 else None)
+            ax.plot(s.t, s.speed_simulated_profile * mm, color="C1", ls="--",
+                    label="simulated" if i == 0 else None)
+            if s.speed_commanded is not None:
+                ax.hlines(s.speed_commanded * mm, s.t_start, s.t_end, color="k", lw=0.8, ls=":",
+                          label="commanded" if i == 0 else None)
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("travel speed along seam (mm/s)")
+        ax.grid(alpha=0.3)
+        ax.legend()
+        ax.set_title("On the seams: speed along the seam direction", fontsize=10)
     paths.append(out / f"{prefix}_speed.png")
     fig.savefig(paths[-1], dpi=110)
 
