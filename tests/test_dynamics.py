@@ -142,3 +142,34 @@ def test_bad_inputs_raise_input_error(hk6r):
         check_torques(hk6r, traj, tau=np.zeros((3, 6)))
     with pytest.raises(InputError, match="Trajectory"):
         torques(hk6r, np.zeros((2, 6)))
+
+
+def test_retiming_with_torque_limits_removes_the_overrun(hk6r):
+    """A base swing of the outstretched arm timed only by joint speed/acceleration limits needs more
+    torque than a weakened joint 1 gives; retiming under torque limits (TOPP-RA with Drake inverse
+    dynamics) yields a trajectory the check passes."""
+    from planners.paths import JointPath
+    from planners.timing import retime
+
+    qa = np.radians([-120.0, 0.0, 90.0, 0.0, 0.0, 0.0])
+    qb = np.radians([120.0, 10.0, 80.0, 30.0, 20.0, 45.0])
+    path = JointPath([0.0, 1.0], [qa, qb], kind="joint")
+    fast = retime(hk6r, path)
+    assert fast.ok, fast.reason
+    nominal = check_torques(hk6r, fast.trajectory)
+    assert nominal.ok, nominal.reason
+    effort = np.array(hk6r.limits.effort)
+    effort[0] = 0.5 * nominal.peak[0]  # joint 1 turns about the vertical: its torque is all inertia
+    weak = dataclasses.replace(hk6r, limits=dataclasses.replace(hk6r.limits, effort=effort))
+
+    over = check_torques(weak, fast.trajectory)
+    assert over.status == "over_limit" and [o.joint for o in over.overruns] == [0], over.reason
+
+    slow = retime(weak, path, torque_limits=True, torque_scale=0.99)
+    assert slow.ok, slow.reason
+    check = check_torques(weak, slow.trajectory)
+    assert check.ok, check.reason
+    assert check.peak[0] <= effort[0]
+    assert slow.trajectory.duration > fast.trajectory.duration
+    # Between the samples too: the exact motion resampled at 1 ms.
+    assert check_torques(weak, slow.trajectory.sample(1e-3)).ok
