@@ -161,3 +161,43 @@ def test_bad_options_raise_input_error(hk6r_robot):
         simulate(hk6r_robot, traj, gains={"kv": 1.0})
     with pytest.raises(InputError, match="Trajectory"):
         simulate(hk6r_robot, np.zeros((3, 6)))
+
+
+@pytest.fixture(scope="module")
+def weld_seam(hk6r_robot):
+    """A 100 mm LIN seam of hk6r at 10 mm/s (planners.line + retime), and its Seam."""
+    cartesian = pytest.importorskip("planners.cartesian")
+    from planners.timing import retime
+
+    q0 = np.radians([0.0, 20.0, 60.0, 0.0, 60.0, 0.0])
+    X0 = drake6r.fk(hk6r_robot, q0)
+    X1 = X0.copy()
+    X1[:3, 3] += [0.0, 0.1, 0.0]
+    path = cartesian.line(hk6r_robot, X0, X1, q0)
+    assert path.ok, path.reason
+    timing = retime(hk6r_robot, path, tcp_speed=0.010, dt=0.004)
+    assert timing.ok, timing.reason
+    traj = timing.trajectory
+    return traj, Seam.from_segment(path.segment, traj.t0, traj.tf, name="seam", speed=0.010)
+
+
+def test_weld_seam_is_followed_within_0_05_mm_with_exact_model(hk6r_robot, weld_seam):
+    traj, seam = weld_seam
+    res = simulate(hk6r_robot, traj, seams=[seam], control_period=1e-3, accuracy=1e-8)
+    (s,) = res.accuracy.seams
+    assert s.path_max < 0.05e-3, s.path_max
+    assert s.line_max < s.line_max_planned + 0.05e-3
+    assert s.speed_planned == pytest.approx(s.speed_simulated, rel=1e-3)
+    assert res.accuracy.path_max < 0.05e-3
+
+
+def test_weld_seam_with_payload_error_and_pid_deviates_more_with_softer_gains(hk6r_robot, weld_seam):
+    traj, seam = weld_seam
+    base = default_gains(hk6r_robot, "pid", traj.q[0])
+    line = []
+    for f in (1.0, 0.4):
+        res = simulate(hk6r_robot, traj, seams=[seam], controller="pid", gains=base.scaled(f),
+                       payload_factor=1.2)
+        line.append(res.accuracy.seams[0].line_max)
+    assert line[0] > 0.05e-3  # the mismatch is visible on the seam
+    assert line[1] > line[0], line
