@@ -18,6 +18,7 @@ mm/s, degrees and mrad.
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -95,10 +96,67 @@ class Seam:
         return np.linalg.norm(r - along[..., None] * self.direction, axis=-1)
 
 
+def _seam_of_move(path, timing, t_start: float, name: str):
+    """The Seam of one planned move, or None when it is not a translating LIN move."""
+    segment = getattr(path, "segment", None)
+    if getattr(path, "kind", None) != "line" or segment is None or getattr(segment, "length", 0.0) <= 0:
+        return None
+    traj = getattr(timing, "trajectory", None)
+    if traj is None or traj.duration <= 0:
+        return None
+    report = getattr(timing, "report", None)
+    speed = getattr(report, "tcp_speed", None) if report is not None else None
+    return Seam.from_segment(segment, t_start, t_start + traj.duration, name=name, speed=speed)
+
+
+def seams_from(plan) -> tuple[Seam, ...]:
+    """The LIN seams of a plan, with their time windows.
+
+    Parameters
+    ----------
+    plan : TimingResult, ChainResult or job result
+        - a :class:`~planners.timing.TimingResult` of a LIN path: one seam over
+          its trajectory's time span;
+        - a :class:`~planners.chaining.ChainResult`: every translating LIN move
+          (``paths[i].kind == "line"``), starting at ``start_times[i]``;
+        - anything with a ``seams`` attribute (returned as is) or a ``chain``
+          attribute (a ChainResult, e.g. a job result).
+
+    Returns
+    -------
+    tuple of Seam
+        Named ``"seam 1"``, ``"seam 2"`` … in order; the commanded speed is the
+        move's TCP speed cap when it had one.
+    """
+    if getattr(plan, "seams", None) is not None:
+        return as_seams(plan.seams)
+    if getattr(plan, "chain", None) is not None:
+        return seams_from(plan.chain)
+    if hasattr(plan, "paths") and hasattr(plan, "timings") and hasattr(plan, "start_times"):
+        out = []
+        for path, timing, t0 in zip(plan.paths, plan.timings, plan.start_times, strict=False):
+            seam = _seam_of_move(path, timing, float(t0), f"seam {len(out) + 1}")
+            if seam is not None:
+                out.append(seam)
+        return tuple(out)
+    if hasattr(plan, "path") and hasattr(plan, "trajectory"):
+        traj = plan.trajectory
+        seam = _seam_of_move(plan.path, plan, traj.t0 if traj is not None else 0.0, "seam 1")
+        return () if seam is None else (seam,)
+    raise InputError(f"Expected a TimingResult, ChainResult or job result to take seams from, "
+                     f"got {type(plan).__name__}")
+
+
 def as_seams(seams) -> tuple[Seam, ...]:
-    """Coerce seams: Seam objects, or ``(p_start, p_end, t_start, t_end)`` tuples, or dicts of those keys."""
+    """Coerce seams: Seam objects, ``(p_start, p_end, t_start, t_end)`` tuples or dicts of those keys.
+
+    A planning result (TimingResult, ChainResult, job result) is also accepted:
+    see :func:`seams_from`.
+    """
     if seams is None:
         return ()
+    if not isinstance(seams, (list, tuple)):
+        return seams_from(seams)
     out = []
     for i, s in enumerate(seams):
         if isinstance(s, Seam):
@@ -115,7 +173,7 @@ def as_seams(seams) -> tuple[Seam, ...]:
             raise InputError(f"seam {i}: expected a Seam, a dict or a (p_start, p_end, t_start, t_end) "
                              f"tuple, got {type(s).__name__}")
         if not seam.name:
-            object.__setattr__(seam, "name", f"seam {i + 1}")
+            seam = dataclasses.replace(seam, name=f"seam {i + 1}")
         out.append(seam)
     return tuple(out)
 

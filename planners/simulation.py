@@ -376,8 +376,10 @@ def simulate(
     saturate : bool
         Clip the commanded torques at the effort limits (the drives' reality);
         False lets the plant take any torque.
-    seams : sequence of Seam, optional
-        LIN seams to report accuracy on (see :func:`planners.accuracy.as_seams`);
+    seams : sequence of Seam, or a planning result, optional
+        LIN seams to report accuracy on: Seam objects (see
+        :func:`planners.accuracy.as_seams`) or the TimingResult / ChainResult /
+        job result the trajectory came from (:func:`planners.accuracy.seams_from`);
         by default those the trajectory carries as ``trajectory.seams``, if any.
     settle_time : float
         Extra simulated time after the trajectory ends, holding its end, s.

@@ -7,7 +7,7 @@ import pytest
 
 import drake6r
 from drake6r.errors import InputError
-from planners.accuracy import Seam
+from planners.accuracy import Seam, seams_from
 from planners.dynamics import gravity_torques, torques
 from planners.simulation import Gains, Mismatch, SimulationResult, default_gains, simulate
 from planners.trajectory import Trajectory
@@ -178,7 +178,11 @@ def weld_seam(hk6r_robot):
     timing = retime(hk6r_robot, path, tcp_speed=0.010, dt=0.004)
     assert timing.ok, timing.reason
     traj = timing.trajectory
-    return traj, Seam.from_segment(path.segment, traj.t0, traj.tf, name="seam", speed=0.010)
+    (seam,) = seams_from(timing)  # the LIN move's exact segment over its time window
+    np.testing.assert_allclose([seam.t_start, seam.t_end], [traj.t0, traj.tf])
+    np.testing.assert_allclose(seam.p_end - seam.p_start, [0.0, 0.1, 0.0], atol=1e-12)
+    assert seam.speed == 0.010
+    return traj, seam
 
 
 def test_weld_seam_is_followed_within_0_05_mm_with_exact_model(hk6r_robot, weld_seam):
