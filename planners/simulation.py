@@ -286,6 +286,40 @@ class SimulationResult:
         X_WB = np.asarray(self.robot.X_WB)
         return self.tcp_positions @ X_WB[:3, :3].T + X_WB[:3, 3]
 
+    def tcp_trace(self, *, spacing: float = 0.002, exaggerate: float = 1.0,
+                  world: bool = False) -> np.ndarray:
+        """Simulated TCP positions thinned for drawing (e.g. a Meshcat tube beside the planned one).
+
+        Parameters
+        ----------
+        spacing : float
+            Keep a point once the TCP has moved this far (m) from the last kept one;
+            the first and last points are always kept.
+        exaggerate : float
+            Draw ``p_planned + exaggerate · (p_simulated − p_planned)``: deviations
+            of micrometres become visible at 1000.
+        world : bool
+            World frame (``X_WB`` applied) instead of the base frame.
+
+        Returns
+        -------
+        ndarray, shape (m, 3)
+            m.
+        """
+        p_ref = self.X_BT_ref[:, :3, 3]
+        p = p_ref + float(exaggerate) * (self.tcp_positions - p_ref)
+        keep = [0]
+        for k in range(1, len(p) - 1):
+            if np.linalg.norm(p[k] - p[keep[-1]]) >= spacing:
+                keep.append(k)
+        if len(p) > 1:
+            keep.append(len(p) - 1)
+        p = p[keep]
+        if world:
+            X_WB = np.asarray(self.robot.X_WB)
+            p = p @ X_WB[:3, :3].T + X_WB[:3, 3]
+        return p
+
     @property
     def label(self) -> str:
         return self.accuracy.label

@@ -205,3 +205,19 @@ def test_weld_seam_with_payload_error_and_pid_deviates_more_with_softer_gains(hk
         line.append(res.accuracy.seams[0].line_max)
     assert line[0] > 0.05e-3  # the mismatch is visible on the seam
     assert line[1] > line[0], line
+
+
+def test_tcp_trace_thins_and_exaggerates(hk6r_robot):
+    traj = swing(duration=1.0, n=251)
+    res = simulate(hk6r_robot, traj, controller="pid", payload_factor=1.5)
+    trace = res.tcp_trace(spacing=0.005)
+    assert 3 <= len(trace) < len(res.t)
+    np.testing.assert_allclose(trace[[0, -1]], res.tcp_positions[[0, -1]])
+    assert np.all(np.linalg.norm(np.diff(trace[:-1], axis=0), axis=1) >= 0.005)
+    big = res.tcp_trace(spacing=0.0, exaggerate=10.0)
+    p_ref = res.X_BT_ref[:, :3, 3]
+    np.testing.assert_allclose(big - p_ref, 10.0 * (res.tcp_positions - p_ref), atol=1e-12)
+    moved = hk6r_robot.with_base(np.array([[1, 0, 0, 2.0], [0, 1, 0, 0], [0, 0, 1, 0.5], [0, 0, 0, 1]]))
+    res_w = simulate(moved, traj, control_period=0.004)
+    np.testing.assert_allclose(res_w.tcp_trace(spacing=0, world=True), res_w.tcp_positions + [2.0, 0, 0.5])
+    np.testing.assert_allclose(res_w.tcp_positions_world, res_w.tcp_positions + [2.0, 0, 0.5])
