@@ -371,7 +371,8 @@ def _wrap_into_limits(q, robot: Robot, wrap_joints):
     q += _PI
     np.remainder(q, _TWO_PI, out=q)
     q -= _PI
-    lo, hi = robot.q_lower, robot.q_upper
+    # Tolerant limits: a value a rounding error past -π may wrap to +π, and back.
+    lo, hi = robot.q_lower - LIMIT_TOL, robot.q_upper + LIMIT_TOL
     for j in wrap_joints:
         col = q[..., j]
         with np.errstate(invalid="ignore"):
@@ -425,7 +426,8 @@ class _Consts:
         # Joints whose range reaches outside [-π, π): a wrapped value may need a turn.
         self.lo_t = self.lo - LIMIT_TOL
         self.hi_t = self.hi + LIMIT_TOL
-        self.wrap_joints = [j for j in range(6) if self.lo[j] < -_PI or self.hi[j] >= _PI]
+        self.wrap_joints = [j for j in range(6)
+                            if self.lo[j] < -_PI + LIMIT_TOL or self.hi[j] > _PI - LIMIT_TOL]
 
 
 _CONSTS: dict = {}
