@@ -442,10 +442,15 @@ def _slow_stretches(path, prof, robot, uses, speed, commanded, slow_tol, s_grid,
 
 def _initial_grid(path: JointPath, n_min: int) -> np.ndarray:
     s = path.s
-    if s.size - 1 >= n_min:
-        return s.copy()
-    # Uniform grid merged with the path's knots (the spline's q'' changes there).
-    g = np.union1d(np.linspace(s[0], s[-1], n_min + 1), s)
+    g = s.copy()
+    if s.size - 1 < n_min:
+        # Uniform grid merged with the path's knots (the spline's q'' changes there).
+        g = np.union1d(np.linspace(s[0], s[-1], n_min + 1), s)
+    # Geometric refinement towards both ends: with constant s̈ per interval the
+    # start/stop ramps take at least one interval, so make the end intervals short.
+    h0, h1 = g[1] - g[0], g[-1] - g[-2]
+    k = 2.0 ** -np.arange(1, 9)
+    g = np.union1d(g, np.concatenate([g[0] + h0 * k, g[-1] - h1 * k]))
     keep = np.concatenate([[True], np.diff(g) > 1e-9 * (s[-1] - s[0])])
     return g[keep]
 

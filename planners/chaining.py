@@ -1,0 +1,264 @@
+"""Chaining: PTP approach, LIN seams, PTP retract joined into one trajectory.
+
+Each move starts where the last ended (the previous end configuration, and
+for a LIN its TCP pose), at rest: moves are not blended.  A move may dwell
+(hold still) after it ends, e.g. for arc ignition.  The chain stops at the
+first move that cannot be planned or timed, and says which and why.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from drake6r.errors import InputError
+from drake6r.transforms import check_joints
+from planners.paths import JointPath
+from planners.timing import TimingResult, retime
+from planners.trajectory import Trajectory
+
+_LINE_OPTIONS = {
+    "tolerance",
+    "angle_tolerance",
+    "branch",
+    "step",
+    "angle_step",
+    "max_joint_step",
+    "weights",
+    "max_refinements",
+}
+_JOINT_OPTIONS = {"branch"}
+
+
+@dataclass(frozen=True)
+class Move:
+    """One move of a chain.
+
+    Attributes
+    ----------
+    kind : {"ptp", "lin"}
+    target : ndarray, shape (6,) or (4, 4)
+        PTP: joint target (rad) or TCP pose; LIN: TCP pose ``X_BT`` (m).
+    name : str
+    plan : dict
+        Options of :func:`planners.line` / :func:`planners.joint_move`
+        (e.g. ``tolerance``, ``branch``).
+    timing : dict
+        Options of :func:`planners.retime` for this move (e.g.
+        ``tcp_speed=0.01``, ``velocity_scale=0.5``); they override the chain's.
+    dwell : float
+        Hold still this long after the move, s.
+    """
+
+    kind: str
+    target: np.ndarray
+    name: str = ""
+    plan: dict = field(default_factory=dict)
+    timing: dict = field(default_factory=dict)
+    dwell: float = 0.0
+
+    def __post_init__(self):
+        if self.kind not in ("ptp", "lin"):
+            raise InputError(f"Move: expected kind 'ptp' or 'lin', got {self.kind!r}")
+        allowed = _LINE_OPTIONS if self.kind == "lin" else _JOINT_OPTIONS
+        unknown = set(self.plan) - allowed
+        if unknown:
+            raise InputError(
+                f"Move {self.name!r}: unknown {self.kind} option(s) {sorted(unknown)}; "
+                f"expected some of {sorted(allowed)}"
+            )
+        if not np.isfinite(self.dwell) or self.dwell < 0:
+            raise InputError(f"Move {self.name!r}: expected dwell ≥ 0 s, got {self.dwell!r}")
+
+
+def ptp(target, *, name: str = "", dwell: float = 0.0, branch=None, **timing) -> Move:
+    """A PTP move to a joint target or a pose; ``timing`` goes to :func:`retime`."""
+    plan = {} if branch is None else {"branch": branch}
+    return Move("ptp", np.asarray(target, dtype=float), name, plan, timing, dwell)
+
+
+def lin(X_goal, *, name: str = "", dwell: float = 0.0, plan=None, **timing) -> Move:
+    """A LIN move to a TCP pose; ``plan`` goes to :func:`line`, ``timing`` to :func:`retime`."""
+    return Move("lin", np.asarray(X_goal, dtype=float), name, dict(plan or {}), timing, dwell)
+
+
+@dataclass(frozen=True, eq=False)
+class ChainResult:
+    """Outcome of :func:`chain_moves`.
+
+    Attributes
+    ----------
+    status : str
+        ``"ok"``, or the status of the first failing move's path
+        (``"unreachable"``, ``"line_infeasible"``) or timing (``"infeasible"``).
+    reason : str
+        With the move index and name when not ok.
+    move_index : int or None
+        Index of the failing move.
+    trajectory : Trajectory or None
+        The whole motion (for a failure: the moves before the failing one, or None).
+    paths : tuple of JointPath
+        One per move planned (zero-length moves included).
+    timings : tuple of TimingResult
+    start_times : ndarray (k,)
+        When each planned move starts, s.
+    """
+
+    status: str
+    reason: str = ""
+    move_index: int | None = None
+    trajectory: Trajectory | None = None
+    paths: tuple = ()
+    timings: tuple = ()
+    start_times: np.ndarray = field(default_factory=lambda: np.zeros(0))
+
+    @property
+    def ok(self) -> bool:
+        return self.status == "ok"
+
+
+def concatenate(trajectories) -> Trajectory:
+    """Join trajectories that follow each other in time (each starts at rest where the last ended).
+
+    Parameters
+    ----------
+    trajectories : sequence of Trajectory
+        ``trajectories[k + 1].t0 == trajectories[k].tf`` (within 1e-9 s).
+
+    Returns
+    -------
+    Trajectory
+        With an exact source dispatching to each piece.
+    """
+    trs = list(trajectories)
+    if not trs:
+        raise InputError("concatenate: expected at least one trajectory")
+    for k in range(1, len(trs)):
+        if abs(trs[k].t0 - trs[k - 1].tf) > 1e-9:
+            raise InputError(
+                f"concatenate: trajectory {k} starts at {trs[k].t0} s, the previous ends at {trs[k - 1].tf} s"
+            )
+    t, q, qd, qdd, tau = [trs[0].t], [trs[0].q], [trs[0].qd], [trs[0].qdd], [trs[0].tau]
+    for tr in trs[1:]:
+        # The joint instant belongs to the earlier piece; drop the repeated sample.
+        sl = slice(1, None)
+        t.append(tr.t[sl])
+        q.append(tr.q[sl])
+        qd.append(tr.qd[sl])
+        qdd.append(tr.qdd[sl])
+        tau.append(tr.tau[sl] if tr.tau is not None else None)
+    has_tau = all(x is not None for x in tau)
+    ends = np.array([tr.tf for tr in trs])
+
+    def source(tt, _trs=trs, _ends=ends):
+        tt = np.asarray(tt, dtype=float)
+        out = [np.empty((tt.size, 6)) for _ in range(3)]
+        k = np.minimum(np.searchsorted(_ends, tt, side="left"), len(_trs) - 1)
+        for i in np.unique(k):
+            m = k == i
+            for o, v in zip(out, _trs[i].at(tt[m]), strict=True):
+                o[m] = v
+        return tuple(out)
+
+    return Trajectory(
+        np.concatenate(t),
+        np.concatenate(q),
+        np.concatenate(qd),
+        np.concatenate(qdd),
+        np.concatenate(tau) if has_tau else None,
+        source=source,
+    )
+
+
+def _hold(q, t0, duration) -> Trajectory:
+    z = np.zeros((2, 6))
+    return Trajectory([t0, t0 + duration], np.stack([q, q]), z, z)
+
+
+def chain_moves(robot, moves, q_start, *, t0: float = 0.0, **timing) -> ChainResult:
+    """Plan and time a sequence of moves into one trajectory.
+
+    Parameters
+    ----------
+    robot : Robot
+    moves : sequence of Move or JointPath
+        Moves to plan (:func:`ptp`, :func:`lin`), or already planned paths
+        (each must start where the previous one ends).
+    q_start : array_like (6,)
+        Start configuration, rad.
+    t0 : float
+        Start time, s.
+    **timing
+        Default :func:`retime` options for every move (a move's own
+        ``timing`` overrides them).
+
+    Returns
+    -------
+    ChainResult
+    """
+    from drake6r.kinematics import fk
+    from planners.cartesian import line
+    from planners.joint_moves import joint_move
+
+    q = check_joints(q_start, name="q_start")
+    if q.shape != (6,):
+        raise InputError(f"chain_moves: expected q_start of shape (6,), got {q.shape}")
+    moves = list(moves)
+    if not moves:
+        raise InputError("chain_moves: expected at least one move")
+    plant = timing.pop("plant", None)
+    if plant is None and (
+        timing.get("torque_limits")
+        or any(isinstance(m, Move) and m.timing.get("torque_limits") for m in moves)
+    ):
+        from drake6r.plant import build_plant
+
+        plant = build_plant(robot, collision=False)
+    pieces, paths, timings, starts = [], [], [], []
+    t = float(t0)
+
+    def fail(status, reason, k, name):
+        label = f"move {k}" + (f" ({name})" if name else "")
+        traj = concatenate(pieces) if pieces else None
+        return ChainResult(
+            status, f"{label}: {reason}", k, traj, tuple(paths), tuple(timings), np.array(starts)
+        )
+
+    for k, mv in enumerate(moves):
+        if isinstance(mv, JointPath):
+            path, name, opts, dwell = mv, "", {}, 0.0
+            if len(path) and np.max(np.abs(path.q[0] - q)) > 1e-6:
+                raise InputError(
+                    f"chain_moves: path {k} starts at {np.degrees(path.q[0]).round(4)}° but the "
+                    f"previous move ends at {np.degrees(q).round(4)}°"
+                )
+        elif isinstance(mv, Move):
+            name, opts, dwell = mv.name, mv.timing, mv.dwell
+            if mv.kind == "ptp":
+                path = joint_move(robot, q, mv.target, **mv.plan)
+            else:
+                path = line(robot, fk(robot, q), mv.target, q, **mv.plan)
+        else:
+            raise InputError(f"chain_moves: move {k} must be a Move or a JointPath, got {type(mv).__name__}")
+        paths.append(path)
+        if path.status == "zero_length":
+            timings.append(TimingResult("zero_length", path.reason, path=path))
+            starts.append(t)
+        elif not path.ok:
+            return fail(path.status, path.reason, k, name)
+        else:
+            res = retime(robot, path, t0=t, plant=plant, **{**timing, **opts})
+            timings.append(res)
+            if not res.ok:
+                return fail(res.status, res.reason, k, name)
+            starts.append(t)
+            pieces.append(res.trajectory)
+            t = res.trajectory.tf
+            q = path.q_end.copy()
+        if dwell > 0:
+            pieces.append(_hold(q, t, dwell))
+            t += dwell
+    if not pieces:
+        pieces.append(Trajectory([t], q[None], np.zeros((1, 6)), np.zeros((1, 6))))
+    return ChainResult("ok", "", None, concatenate(pieces), tuple(paths), tuple(timings), np.array(starts))

@@ -1,0 +1,147 @@
+"""PTP: a joint-space move, a straight line in joint space from q_start to the target.
+
+The target is a configuration, or a TCP pose: then the IK solution nearest
+``q_start`` (weighted by the inverse joint speed limits, i.e. the solution the
+arm reaches first), or a named branch.  s runs from 0 to 1.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from drake6r.errors import InputError
+from drake6r.transforms import check_joints, check_pose
+from planners.paths import JointPath, PathFailure
+from planners.tcp import tcp_poses
+
+
+def _branch_slot(branch) -> int:
+    from drake6r.ik import BRANCH_LABELS
+
+    if isinstance(branch, int | np.integer):
+        if 0 <= branch < 8:
+            return int(branch)
+    elif isinstance(branch, str):
+        key = branch.strip().lower()
+        for slot, label in enumerate(BRANCH_LABELS):
+            if label == key:
+                return slot
+    raise InputError(
+        f"joint_move: expected branch as a slot 0..7 or one of {list(BRANCH_LABELS)}, got {branch!r}"
+    )
+
+
+def resolve_target(robot, q_start, target, *, branch=None):
+    """Joint target (6,) for a configuration or a TCP pose.
+
+    Returns
+    -------
+    q_goal : ndarray (6,) or None
+    failure : PathFailure or None
+        Why there is no target (pose out of reach, branch missing or outside limits).
+    """
+    target = np.asarray(target, dtype=float)
+    if target.shape == (6,):
+        if branch is not None:
+            raise InputError("joint_move: a branch applies to a pose target only, got a joint target")
+        return check_joints(target, name="q_goal"), None
+    if target.shape != (4, 4):
+        raise InputError(
+            f"joint_move: expected a target q (6,) rad or a pose X_BT (4, 4), got shape {target.shape}"
+        )
+    from drake6r.ik import BRANCH_LABELS, ik
+
+    X = check_pose(target, name="X_goal")
+    sol = ik(robot, X, q_ref=q_start)
+    p = X[:3, 3].copy()
+    if branch is not None:
+        slot = _branch_slot(branch)
+        cands = [q for sl, q in sol.solutions(with_slots=True) if sl == slot]
+        if not cands:
+            why = "does not exist" if not sol.valid[slot] else "is outside the joint limits"
+            return None, PathFailure(
+                "out_of_reach" if not sol.valid[slot] else "joint_limit",
+                1.0,
+                p,
+                None,
+                f"branch '{BRANCH_LABELS[slot]}' {why} at the goal ({sol.reason()})",
+            )
+        return min(cands, key=lambda q: np.max(np.abs(q - q_start) / robot.limits.velocity)), None
+    if not sol.ok:
+        kind = "out_of_reach" if not np.any(sol.valid) else "joint_limit"
+        return None, PathFailure(kind, 1.0, p, None, sol.reason())
+    near = sol.nearest(q_start, weights=1.0 / robot.limits.velocity**2)
+    return near.q, None
+
+
+def joint_move(robot, q_start, q_goal, *, branch=None) -> JointPath:
+    """Plan a PTP move.
+
+    Parameters
+    ----------
+    robot : Robot
+    q_start : array_like, shape (6,)
+        rad, within the joint limits.
+    q_goal : array_like, shape (6,) or (4, 4)
+        Joint target (rad), or TCP pose ``X_BT`` (m) in the base frame.
+    branch : int or str, optional
+        For a pose target: the IK slot (0..7) or its label (e.g.
+        ``"front, elbow up, no flip"``, see ``drake6r.ik.BRANCH_LABELS``).
+        Default: the solution nearest ``q_start`` in time (distance weighted by
+        ``1 / v_max``).
+
+    Returns
+    -------
+    JointPath
+        ``kind="joint"``, s ∈ [0, 1]; status ``"ok"``, ``"unreachable"``
+        (pose without solution, branch missing, joint target outside the
+        limits; ``failure`` says which joint) or ``"zero_length"``.
+
+    Raises
+    ------
+    InputError
+        Malformed or non-finite input, q_start outside the joint limits.
+    """
+    q0 = check_joints(q_start, name="q_start")
+    if q0.shape != (6,):
+        raise InputError(f"joint_move: expected q_start of shape (6,), got {q0.shape}")
+    if not robot.within_limits(q0):
+        j = int(np.argmax((q0 < robot.q_lower) | (q0 > robot.q_upper)))
+        raise InputError(
+            f"joint_move: q_start joint {j + 1} = {np.degrees(q0[j]):.3f}° is outside its range "
+            f"[{np.degrees(robot.q_lower[j]):.1f}, {np.degrees(robot.q_upper[j]):.1f}]°"
+        )
+    q1, fail = resolve_target(robot, q0, q_goal, branch=branch)
+    if fail is not None:
+        return JointPath(
+            [0.0],
+            q0[None],
+            status="unreachable",
+            reason="target unreachable: " + fail.describe(),
+            failure=fail,
+        )
+    if not robot.within_limits(q1):
+        j = int(np.argmax((q1 < robot.q_lower) | (q1 > robot.q_upper)))
+        p = tcp_poses(robot, q1)[:3, 3]
+        fail = PathFailure(
+            "joint_limit",
+            1.0,
+            p,
+            j,
+            f"joint {j + 1} target {np.degrees(q1[j]):.2f}° is outside "
+            f"[{np.degrees(robot.q_lower[j]):.1f}, {np.degrees(robot.q_upper[j]):.1f}]°",
+        )
+        return JointPath(
+            [0.0],
+            q0[None],
+            status="unreachable",
+            reason="target unreachable: " + fail.describe(),
+            failure=fail,
+        )
+    if np.max(np.abs(q1 - q0)) < 1e-12:
+        p = tcp_poses(robot, q0)[:3, 3]
+        fail = PathFailure("zero_length", 0.0, p, None, "the target equals the start configuration")
+        return JointPath(
+            [0.0], q0[None], status="zero_length", reason="zero-length move: " + fail.describe(), failure=fail
+        )
+    return JointPath([0.0, 1.0], np.stack([q0, q1]))
