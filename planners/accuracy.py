@@ -114,21 +114,35 @@ def seams_from(plan) -> tuple[Seam, ...]:
 
     Parameters
     ----------
-    plan : TimingResult, ChainResult or job result
+    plan : TimingResult, ChainResult or JobResult
+        - a :class:`~planners.jobs.JobResult`: every translating LIN move of the
+          job, named after the move, over ``[t_start, t_start + duration]``
+          (the dwell excluded), with its commanded speed;
         - a :class:`~planners.timing.TimingResult` of a LIN path: one seam over
           its trajectory's time span;
         - a :class:`~planners.chaining.ChainResult`: every translating LIN move
           (``paths[i].kind == "line"``), starting at ``start_times[i]``;
-        - anything with a ``seams`` attribute (returned as is) or a ``chain``
-          attribute (a ChainResult, e.g. a job result).
+        - anything with a ``seams`` attribute (a sequence, see :func:`as_seams`)
+          or a ``chain`` attribute (a ChainResult).
 
     Returns
     -------
     tuple of Seam
-        Named ``"seam 1"``, ``"seam 2"`` … in order; the commanded speed is the
-        move's TCP speed cap when it had one.
+        In time order, named after the moves (``"seam 1"``, ``"seam 2"`` … when
+        the moves have no names); the commanded speed is the move's TCP speed
+        cap when it had one.
     """
-    if getattr(plan, "seams", None) is not None:
+    moves = getattr(plan, "moves", None)
+    if moves is not None and all(hasattr(m, "path") and hasattr(m, "t_start") for m in moves):
+        # A job result: one MoveReport per move, with its name, start time and commanded speed.
+        out = []
+        for m in moves:
+            seam = _seam_of_move(m.path, m.timing, float(m.t_start), m.name or f"seam {len(out) + 1}")
+            if seam is not None:
+                speed = getattr(m, "commanded_speed", None)
+                out.append(dataclasses.replace(seam, speed=speed) if speed is not None else seam)
+        return tuple(out)
+    if getattr(plan, "seams", None) is not None and not callable(plan.seams):
         return as_seams(plan.seams)
     if getattr(plan, "chain", None) is not None:
         return seams_from(plan.chain)
@@ -433,15 +447,17 @@ def format_accuracy_table(report: AccuracyReport) -> str:
     if report.seams:
         lines.append("")
         head = (f"{'seam':<14}{'length':>9}{'line dev max':>14}{'line RMS':>10}{'path max':>10}"
-                f"{'lag max':>9}{'orient max':>12}{'speed plan':>12}{'speed sim':>11}{'speed err':>11}")
+                f"{'lag max':>9}{'orient max':>12}{'speed plan':>12}{'speed sim':>11}{'speed err':>11}"
+                f"{'err RMS':>9}")
         units = (f"{'':<14}{'mm':>9}{'mm':>14}{'mm':>10}{'mm':>10}{'mm':>9}{'deg':>12}"
-                 f"{'mm/s':>12}{'mm/s':>11}{'max mm/s':>11}")
+                 f"{'mm/s':>12}{'mm/s':>11}{'max mm/s':>11}{'mm/s':>9}")
         lines += [head, units, "-" * len(head)]
         for s in report.seams:
             lines.append(
                 f"{s.name[:13]:<14}{s.length * mm:>9.1f}{s.line_max * mm:>14.4f}{s.line_rms * mm:>10.4f}"
                 f"{s.path_max * mm:>10.4f}{s.along_max * mm:>9.4f}{s.orientation_max * deg:>12.4f}"
                 f"{s.speed_planned * mm:>12.3f}{s.speed_simulated * mm:>11.3f}{s.speed_error_max * mm:>11.3f}"
+                f"{s.speed_error_rms * mm:>9.3f}"
             )
     lines.append("")
     head = (f"{'joint':<10}{'track err max':>15}{'RMS':>9}{'peak |tau|':>12}{'limit':>9}{'use':>7}"

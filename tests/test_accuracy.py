@@ -14,6 +14,7 @@ from planners.accuracy import (
     format_accuracy_table,
     plot_accuracy,
     rotation_errors,
+    seams_from,
 )
 
 A = np.array([0.5, 0.1, 0.3])
@@ -140,3 +141,28 @@ def test_plots_are_written(tmp_path):
     assert names == ["demo_joint_errors.png", "demo_seam_deviation.png", "demo_speed.png", "demo_torques.png"]
     for p in paths:
         assert p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and p.stat().st_size > 10_000
+
+
+def test_seams_from_a_job_result_names_the_lin_moves_that_translate():
+    """Duck-typed like planners.jobs.JobResult: moves with type, name, path, timing, t_start, speed."""
+    seg = SimpleNamespace(X_start=np.eye(4), X_goal=np.eye(4), length=0.2)
+    seg.X_goal = seg.X_goal.copy()
+    seg.X_goal[:3, 3] = [0.0, 0.2, 0.0]
+    turn = SimpleNamespace(X_start=np.eye(4), X_goal=np.eye(4), length=0.0)
+
+    def move(name, kind, segment, t0, duration, speed):
+        path = SimpleNamespace(kind="line" if kind == "lin" else "joint", segment=segment)
+        timing = SimpleNamespace(trajectory=SimpleNamespace(duration=duration), report=None)
+        return SimpleNamespace(name=name, type=kind, path=path, timing=timing, t_start=t0,
+                               commanded_speed=speed)
+
+    job = SimpleNamespace(moves=(move("approach", "ptp", None, 0.0, 1.0, None),
+                                 move("seam 1", "lin", seg, 1.5, 20.0, 0.01),
+                                 move("re-orient", "lin", turn, 21.5, 2.0, None)),
+                          seams=lambda: [])
+    (s,) = seams_from(job)
+    assert s.name == "seam 1" and s.speed == 0.01
+    np.testing.assert_allclose([s.t_start, s.t_end], [1.5, 21.5])
+    np.testing.assert_allclose(s.p_end, [0.0, 0.2, 0.0])
+    with pytest.raises(InputError, match="take seams from"):
+        seams_from(object())

@@ -221,3 +221,25 @@ def test_tcp_trace_thins_and_exaggerates(hk6r_robot):
     res_w = simulate(moved, traj, control_period=0.004)
     np.testing.assert_allclose(res_w.tcp_trace(spacing=0, world=True), res_w.tcp_positions + [2.0, 0, 0.5])
     np.testing.assert_allclose(res_w.tcp_positions_world, res_w.tcp_positions + [2.0, 0, 0.5])
+
+
+def test_demo_job_seams_are_followed_within_0_05_mm(hk6r_robot):
+    """The demo job (examples/jobs/weld_seam.yaml), inverse-dynamics control at 1 kHz, exact model."""
+    from pathlib import Path
+
+    jobs = pytest.importorskip("planners.jobs")
+    job_file = Path(__file__).resolve().parent.parent / "examples" / "jobs" / "weld_seam.yaml"
+    if not job_file.exists():
+        pytest.skip("demo job file not present")
+    plan = jobs.run_job(jobs.load_job(job_file))
+    assert plan.ok, plan.reason
+    seams = seams_from(plan)
+    assert {"seam 1", "seam 2"} <= {s.name for s in seams}
+    res = simulate(plan.robot, plan.trajectory, seams=seams)
+    for s in res.accuracy.seams:
+        assert s.path_max < 0.05e-3, (s.name, s.path_max)
+        assert s.line_max < s.line_max_planned + 0.05e-3, s.name
+    welds = [s for s in res.accuracy.seams if s.name.startswith("seam")]
+    for s in welds:
+        assert s.speed_commanded == pytest.approx(0.010)
+        assert s.speed_simulated == pytest.approx(s.speed_planned, rel=1e-3)
