@@ -71,6 +71,28 @@ class _Solver:
         return X, self._ik(self.robot, X)
 
 
+class _Lazy:
+    """One pose of an IKSolutions batch, sliced only when needed."""
+
+    __slots__ = ("batch", "k")
+
+    def __init__(self, batch, k):
+        self.batch, self.k = batch, k
+
+    def get(self):
+        return self.batch[self.k]
+
+
+def _sing(x, slot):
+    if isinstance(x, _Lazy):
+        return x.batch.singularity_distance[x.k, slot]
+    return x.singularity_distance[slot]
+
+
+def _one(x):
+    return x.get() if isinstance(x, _Lazy) else x
+
+
 def _jump_failure(robot, sol_l, sol_r, q_l, q_r, slot_l, slot_r, s, p) -> PathFailure:
     dq = q_r - q_l
     j = int(np.argmax(np.abs(dq)))
@@ -279,7 +301,7 @@ def line(
 
     # Refinement: continuity (bisect big steps) and accuracy (FK at spline midpoints).
     samples = {
-        float(si): (Xi, qi, int(b), sols[k])
+        float(si): (Xi, qi, int(b), _Lazy(sols, k))
         for k, (si, Xi, qi, b) in enumerate(zip(s, X, q, slots, strict=True))
     }
     for _ in range(max_refinements):
@@ -304,7 +326,7 @@ def line(
             k = int(cand[np.argmax(dq[cand])])
             a, b = samples[ss[k]], samples[ss[k + 1]]
             fail = _jump_failure(
-                robot, a[3], b[3], a[1], b[1], a[2], b[2], float(ss[k + 1]), b[0][:3, 3].copy()
+                robot, _one(a[3]), _one(b[3]), a[1], b[1], a[2], b[2], float(ss[k + 1]), b[0][:3, 3].copy()
             )
             keep = ss <= ss[k]
             return _failed(
@@ -350,7 +372,7 @@ def line(
     XX = np.array([samples[x][0] for x in ss])
     bb = np.array([samples[x][2] for x in ss])
     warnings = []
-    dist = np.array([samples[x][3].singularity_distance[samples[x][2]] for x in ss])  # (n, 3)
+    dist = np.array([_sing(samples[x][3], samples[x][2]) for x in ss])  # (n, 3)
     for k, name in enumerate(("shoulder", "elbow", "wrist")):
         lim = _NEAR_WARN if k else 0.05
         if np.nanmin(dist[:, k]) < lim:
@@ -387,11 +409,15 @@ def _follow(robot, sols, q0, slot0):
     q = np.zeros((n, 6))
     q[0] = q0
     slots = np.full(n, slot0)
-    for i in range(1, n):
-        if not sols.feasible[i, slot0]:
-            return slots, q, i
-        q[i] = _best_turn(sols.q[i, slot0], q[i - 1], robot)
-    return slots, q, None
+    bad = np.flatnonzero(~sols.feasible[1:, slot0])
+    last = int(bad[0]) + 1 if bad.size else n
+    q[1:last] = sols.q[1:last, slot0]
+    if robot.q_upper.max() - robot.q_lower.min() > np.pi:
+        # Whole turns towards the previous sample where the range allows (vectorized unwrap).
+        unwrapped = np.unwrap(q[:last], axis=0)
+        ok = (unwrapped >= robot.q_lower) & (unwrapped <= robot.q_upper)
+        q[:last] = np.where(ok, unwrapped, q[:last])
+    return slots, q, (last if bad.size else None)
 
 
 def _ladder(robot, sols, q0, slot0, w):

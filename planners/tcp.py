@@ -27,7 +27,7 @@ def _vee_log_small(R) -> np.ndarray:
     )
 
 
-def tcp_twist(robot, q, qdot) -> tuple[np.ndarray, np.ndarray]:
+def tcp_twist(robot, q, qdot, *, X_BT=None) -> tuple[np.ndarray, np.ndarray]:
     """TCP angular and linear velocity ``(ω_BT, v_BT)`` in the base frame for joint rates ``qdot``.
 
     Parameters
@@ -36,6 +36,9 @@ def tcp_twist(robot, q, qdot) -> tuple[np.ndarray, np.ndarray]:
         rad.
     qdot : ndarray, shape (…, 6)
         Joint velocity (rad/s), or ``dq/ds`` to get the TCP rates per unit s.
+    X_BT : ndarray, shape (…, 4, 4), optional
+        FK of q when already known: a one-sided difference then saves one FK
+        (error ~1e-6 relative instead of ~1e-10).
 
     Returns
     -------
@@ -49,9 +52,12 @@ def tcp_twist(robot, q, qdot) -> tuple[np.ndarray, np.ndarray]:
     scale = np.maximum(np.max(np.abs(qdot), axis=-1, keepdims=True), 1e-300)
     step = _H * qdot / scale
     Xp = tcp_poses(robot, q + step)
-    Xm = tcp_poses(robot, q - step)
-    v = (Xp[..., :3, 3] - Xm[..., :3, 3]) / (2 * _H)
-    omega = _vee_log_small(Xp[..., :3, :3] @ np.swapaxes(Xm[..., :3, :3], -1, -2)) / (2 * _H)
+    if X_BT is None:
+        Xm, h = tcp_poses(robot, q - step), 2 * _H
+    else:
+        Xm, h = X_BT, _H
+    v = (Xp[..., :3, 3] - Xm[..., :3, 3]) / h
+    omega = _vee_log_small(Xp[..., :3, :3] @ np.swapaxes(Xm[..., :3, :3], -1, -2)) / h
     return omega * scale, v * scale
 
 

@@ -271,7 +271,8 @@ def _make_constraints(ta, path_q, gridpoints, vlim, alim, vbound_tcp, abc_torque
     import toppra.constraint as tc
 
     constraints = [tc.JointVelocityConstraint(vlim), tc.JointAccelerationConstraint(alim)]
-    # Interpolation discretization couples neighbouring gridpoints: tighter between them.
+    # Interpolation couples neighbouring gridpoints: tighter between them.  (Collocation is
+    # ~2x faster but overshoots by ~1.4 % near the wrist singularity, beyond what refinement fixes.)
     constraints[1].set_discretization_type(tc.DiscretizationType.Interpolation)
 
     if vbound_tcp is not None:
@@ -380,7 +381,8 @@ def _slow_stretches(path, prof, robot, uses, speed, commanded, slow_tol, s_grid,
     n = slow.size
     if not slow.any():
         return ()
-    names = [_binding_names({k: v for k, v in uses.items() if not k.startswith("tcp")}, i) for i in range(n)]
+    joint_uses = {k: v for k, v in uses.items() if not k.startswith("tcp")}
+    names = ["" if not slow[i] else _binding_names(joint_uses, i) for i in range(n)]
     accel_like = np.array([nm.startswith(("joint_acceleration", "joint_torque")) for nm in names])
     kinds = np.full(n, "", dtype=object)
     kinds[slow] = "shortfall"

@@ -152,7 +152,8 @@ def check_motion(
         tau = plant.inverse_dynamics(q, qd, qdd)
         torque = np.max(np.abs(tau), axis=0) / np.asarray(torque_limits, float)
         worst = max(worst, np.max(torque))
-    omega, v = tcp_twist(robot, q, qd)
+    X_BT = tcp_poses(robot, q)
+    omega, v = tcp_twist(robot, q, qd, X_BT=X_BT)
     speed = float(np.max(np.linalg.norm(v, axis=-1)))
     wspeed = float(np.max(np.linalg.norm(omega, axis=-1)))
     use_v = speed / tcp_speed if tcp_speed is not None else None
@@ -162,6 +163,6 @@ def check_motion(
             worst = max(worst, u)
     dp = dth = None
     if segment is not None:
-        dps, dths = segment_deviation(segment, tcp_poses(robot, q))
+        dps, dths = segment_deviation(segment, X_BT)
         dp, dth = float(np.max(dps)), float(np.max(dths))
     return MotionCheck(t.size, vel, acc, torque, use_v, use_w, speed, wspeed, dp, dth, float(worst))
