@@ -1,18 +1,26 @@
 """The ``drake6r`` command line: a thin layer over the API.
 
-Exit codes: 0 success, 1 a plan that is infeasible, 2 bad input.
+Commands: ``plan`` (a job file), ``fk`` and ``ik`` (the forward and inverse
+experiments), ``show`` (jog the joints in Meshcat) and ``demo`` (the main
+welding job).  Exit codes: 0 success, 1 a plan that is infeasible (or a pose
+without IK solution), 2 bad input.  Meshcat listens on localhost only.
 """
 
 from __future__ import annotations
 
 import argparse
 import sys
+import time
+from pathlib import Path
 
 import numpy as np
 
 EXIT_OK = 0
 EXIT_INFEASIBLE = 1
 EXIT_BAD_INPUT = 2
+
+#: The main job, ``make demo``: beside the package in a source checkout.
+DEMO_JOB = Path(__file__).resolve().parents[1] / "examples" / "jobs" / "weld_seam.yaml"
 
 
 def _format_pose(X) -> str:
@@ -24,56 +32,250 @@ def _format_pose(X) -> str:
             f"roll={r[0]:8.3f} pitch={r[1]:8.3f} yaw={r[2]:8.3f} deg")
 
 
+def _joints_arg(values, degrees: bool) -> np.ndarray:
+    q = np.array(values, dtype=float)
+    return np.radians(q) if degrees else q
+
+
+# -- Meshcat helpers (drake6r.viz does the Meshcat work) ------------------------------------------
+
+
+def _view(robot, args):
+    from drake6r.viz import RobotView
+
+    return RobotView(robot, port=getattr(args, "port", None))
+
+
+def _serve(view, args) -> None:
+    """Say where the live view is and keep it up until Ctrl-C or ``--duration``."""
+    print(f"Meshcat: {view.url}  (Ctrl-C to stop)", flush=True)
+    deadline = None if args.duration is None else time.monotonic() + args.duration
+    try:
+        while deadline is None or time.monotonic() < deadline:
+            time.sleep(0.1)
+    except KeyboardInterrupt:
+        pass
+    print("Meshcat stopped", flush=True)
+
+
+def _decimate(points: np.ndarray, spacing: float) -> np.ndarray:
+    """Keep points at least ``spacing`` (m) apart along a polyline, always the last one."""
+    keep = [0]
+    for i in range(1, len(points)):
+        if np.linalg.norm(points[i] - points[keep[-1]]) >= spacing:
+            keep.append(i)
+    if keep[-1] != len(points) - 1:
+        keep.append(len(points) - 1)
+    return points[keep]
+
+
+def _job_scene(view, result) -> float:
+    """Seams, TCP trace, targets and the animation of a planned job; returns the duration (s)."""
+    from drake6r.kinematics import fk
+
+    tr = result.trajectory
+    for k, (a, b) in enumerate(result.seams()):
+        view.tube(f"seam_{k}", np.stack([a, b]), radius=0.006)
+    p_trace = fk(result.robot, tr.q)[:, :3, 3]
+    view.tube("tcp_trace", _decimate(p_trace, 0.005), radius=0.002,
+              color=(0.10, 0.75, 0.30, 1.0))
+    view.points("targets", np.array([m.X_goal[:3, 3] for m in result.moves]))
+    return view.animate(tr.t, tr.q)
+
+
+# -- commands -------------------------------------------------------------------------------------
+
+
 def cmd_fk(args) -> int:
     import drake6r
 
     robot = drake6r.load_robot(args.robot)
-    q = np.radians(np.array(args.q, dtype=float)) if args.degrees else np.array(args.q, dtype=float)
+    q = _joints_arg(args.q, args.degrees)
     X = drake6r.fk(robot, q, frame=args.frame)
     print(f"{robot.name} {args.frame} pose in the base frame:")
     print(_format_pose(X))
     if not robot.within_limits(q):
         print("warning: q is outside the joint limits")
+    if args.meshcat or args.html:
+        view = _view(robot, args)
+        view.show(q)
+        if args.html:
+            print(f"wrote {view.save_html(args.html)}")
+        if args.meshcat:
+            _serve(view, args)
     return EXIT_OK
+
+
+def cmd_ik(args) -> int:
+    import drake6r
+    from drake6r.ik import BRANCH_LABELS, SINGULARITIES
+    from drake6r.rpy import pose_from_xyz_rpy
+
+    robot = drake6r.load_robot(args.robot)
+    xyz = np.array(args.xyz, dtype=float) / 1000.0
+    rpy = np.radians(np.array(args.rpy, dtype=float))
+    X = pose_from_xyz_rpy(xyz, rpy)
+    sol = drake6r.ik(robot, X)
+    print(f"{robot.name} TCP target in the base frame:")
+    print(_format_pose(X))
+    print(f"{'slot':>4} {'branch':<22} {'q1..q6 (deg)':<56} {'limits':<8} singular")
+    for slot in range(8):
+        if not sol.valid[slot]:
+            print(f"{slot:>4} {BRANCH_LABELS[slot]:<22} {'-- no solution --':<56}")
+            continue
+        q = np.degrees(sol.q[slot])
+        lim = "ok" if sol.within_limits[slot] else "OUTSIDE"
+        sing = ", ".join(n for n, s in zip(SINGULARITIES, sol.singular[slot], strict=True) if s) or "-"
+        values = " ".join(f"{v:8.3f}" for v in q)
+        print(f"{slot:>4} {BRANCH_LABELS[slot]:<22} {values}  {lim:<8} {sing}")
+    print(f"{int(sol.feasible.sum())} solution(s) within the joint limits: {sol.reason()}")
+    if args.meshcat or args.html:
+        view = _view(robot, args)
+        shown = [s for s in range(8) if sol.feasible[s]]
+        if shown:
+            view.show(sol.q[shown[0]])
+            for s in shown[1:]:
+                view.ghost(sol.q[s], name=f"slot_{s}")
+        view.points("target", xyz[None], radius=0.015)
+        if args.html:
+            print(f"wrote {view.save_html(args.html)}")
+        if args.meshcat:
+            _serve(view, args)
+    return EXIT_OK if sol.ok else EXIT_INFEASIBLE
+
+
+def cmd_show(args) -> int:
+    import drake6r
+    from drake6r.viz import RobotView
+
+    robot = drake6r.load_robot(args.robot)
+    q = _joints_arg(args.q, True) if args.q is not None else None
+
+    def readout(X):
+        print(f"TCP {_format_pose(X)}", flush=True)
+
+    view = RobotView(robot, port=args.port, sliders=True, on_tcp_pose=readout)
+    print(f"Meshcat: {view.url}  (joint sliders; Stop, Escape or Ctrl-C to end)", flush=True)
+    try:
+        q_end = view.jog(timeout=args.duration, q=q)
+        print("final q (deg): " + " ".join(f"{v:.3f}" for v in np.degrees(q_end)))
+    except KeyboardInterrupt:
+        pass
+    print("Meshcat stopped", flush=True)
+    return EXIT_OK
+
+
+def _plan(job_path, args) -> int:
+    import planners
+
+    job = planners.load_job(job_path)
+    result = planners.run_job(job)
+    print(result.summary())
+    if not result.ok:
+        print(f"error: {result.reason}", file=sys.stderr)
+        return EXIT_INFEASIBLE
+    # (issue 6) --simulate hooks in here: simulate the planned result and print its accuracy table.
+    if args.csv:
+        Path(args.csv).parent.mkdir(parents=True, exist_ok=True)
+        result.trajectory.to_csv(args.csv, joint_names=result.robot.joint_names)
+        print(f"wrote {args.csv}")
+    if args.plots:
+        from planners.plots import save_plots
+
+        for p in save_plots(result, args.plots):
+            print(f"wrote {p}")
+    if args.html or args.meshcat:
+        view = _view(result.robot, args)
+        duration = _job_scene(view, result)
+        if args.html:
+            path = view.save_html(args.html)
+            print(f"wrote {path} ({duration:.1f} s animation; open it offline in a browser, "
+                  f"?t=SECONDS opens it paused at a time)")
+        if args.meshcat:
+            _serve(view, args)
+    return EXIT_OK
+
+
+def cmd_plan(args) -> int:
+    return _plan(args.job, args)
 
 
 def cmd_demo(args) -> int:
-    import drake6r
+    if not DEMO_JOB.is_file():
+        from drake6r.errors import InputError
 
-    robot = drake6r.load_robot("hk6r")
-    print(f"Robot {robot.name}: {robot.kinematics.upper()} model, "
-          f"OPW-equivalent {robot.opw is not None}, tool: {robot.tool.name if robot.tool else '-'}")
-    configs = {
-        "zero": np.zeros(6),
-        "joint 2 +45": np.radians([0, 45, 0, 0, 0, 0]),
-        "joint 3 +90": np.radians([0, 0, 90, 0, 0, 0]),
-        "mixed": np.radians([30, -20, 60, 45, -30, 90]),
-    }
-    print(f"{'configuration':<14} flange pose")
-    for name, q in configs.items():
-        print(f"{name:<14} {_format_pose(drake6r.fk(robot, q, frame='flange'))}")
-    rp = drake6r.build_plant(robot)
-    ctx = rp.plant.CreateDefaultContext()
-    rp.set_positions(ctx, configs["mixed"])
-    err = np.abs(rp.tcp_pose(ctx) - drake6r.fk(robot, configs["mixed"])).max()
-    print(f"Drake plant: {rp.plant.num_bodies() - 1} bodies, {rp.plant.num_joints()} joints, "
-          f"{rp.plant.num_actuators()} actuators; TCP agrees with fk to {err:.1e}")
-    return EXIT_OK
+        raise InputError(f"The demo job {DEMO_JOB} is not there: run the demo from a source checkout")
+    out = Path(args.out)
+    args.html = str(out / "replay.html")
+    args.plots = str(out)
+    args.csv = str(out / "trajectory.csv")
+    print(f"drake6r demo: the welding job {DEMO_JOB.name} on the paper's robot")
+    code = _plan(DEMO_JOB, args)
+    if code == EXIT_OK:
+        print(f"open {(out / 'replay.html').resolve().as_uri()} in a browser to watch it "
+              "(play, pause and speed under Open Controls > Animations)")
+    return code
+
+
+# -- the parser -------------------------------------------------------------------------------------
+
+
+def _meshcat_options(p, *, live_default=False):
+    if not live_default:
+        p.add_argument("--meshcat", action="store_true",
+                       help="serve the live Meshcat view (localhost) until Ctrl-C")
+    p.add_argument("--port", type=int, default=None, help="Meshcat port (default: first free from 7000)")
+    p.add_argument("--duration", type=float, default=None,
+                   help="keep the live view up this many seconds, then exit (default: until Ctrl-C)")
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="drake6r", description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(
+        prog="drake6r", description=__doc__.splitlines()[0],
+        epilog="exit codes: 0 ok, 1 infeasible plan or unreachable pose, 2 bad input")
     sub = parser.add_subparsers(dest="command", required=True)
+
+    p = sub.add_parser("plan", help="plan a job file: summary table, and HTML / CSV / plots on request",
+                       description="Plan a job file (YAML; schema in planners.jobs) and print a summary.")
+    p.add_argument("job", help="job file (YAML)")
+    p.add_argument("--html", help="write the replay as one self-contained HTML file")
+    p.add_argument("--csv", help="write the trajectory samples as CSV "
+                                 "(t_s, q rad, qd rad/s, qdd rad/s2, tau Nm)")
+    p.add_argument("--plots", metavar="DIR", help="write joints.png and tcp_speed.png into DIR")
+    _meshcat_options(p)
+    p.set_defaults(func=cmd_plan)
 
     p = sub.add_parser("fk", help="forward kinematics: pose and roll/pitch/yaw of a configuration")
     p.add_argument("robot", help="model name or path to a model YAML file")
-    p.add_argument("q", nargs=6, type=float, help="six joint values (degrees; --radians for rad)")
+    p.add_argument("q", nargs=6, type=float, help="six joint values in degrees (--radians for rad)")
     p.add_argument("--radians", dest="degrees", action="store_false", help="q is in radians")
     p.add_argument("--frame", choices=("tcp", "flange"), default="tcp")
+    p.add_argument("--html", help="write the pose as a self-contained HTML scene")
+    _meshcat_options(p)
     p.set_defaults(func=cmd_fk)
 
-    p = sub.add_parser("demo", help="the main job")
-    p.set_defaults(func=cmd_demo)
+    p = sub.add_parser("ik", help="inverse kinematics: every solution of a TCP pose",
+                       description="Every closed-form IK solution of a TCP pose given in the base frame "
+                                   "as x y z in mm and roll pitch yaw in degrees (Drake RollPitchYaw: "
+                                   "R = Rz(yaw) Ry(pitch) Rx(roll)).")
+    p.add_argument("robot", help="model name or path to a model YAML file")
+    p.add_argument("xyz", nargs=3, type=float, metavar=("x_mm", "y_mm", "z_mm"), help="TCP position, mm")
+    p.add_argument("rpy", nargs=3, type=float, metavar=("roll_deg", "pitch_deg", "yaw_deg"),
+                   help="TCP orientation, degrees")
+    p.add_argument("--html", help="write every solution (translucent ghosts) as an HTML scene")
+    _meshcat_options(p)
+    p.set_defaults(func=cmd_ik)
+
+    p = sub.add_parser("show", help="the robot in Meshcat with joint sliders and a live TCP read-out")
+    p.add_argument("robot", help="model name or path to a model YAML file")
+    p.add_argument("--q", nargs=6, type=float, default=None, metavar="DEG",
+                   help="initial joint values, degrees")
+    _meshcat_options(p, live_default=True)
+    p.set_defaults(func=cmd_show)
+
+    p = sub.add_parser("demo", help="the main job: plan the welding job, write out/replay.html and plots")
+    p.add_argument("--out", default="out", help="output folder (default: out)")
+    p.set_defaults(func=cmd_demo, meshcat=False, port=None, duration=None)
     return parser
 
 

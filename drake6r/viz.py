@@ -122,11 +122,19 @@ def write_text_atomic(path, text: str) -> Path:
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as f:
             f.write(text)
+        os.chmod(tmp, _file_mode())
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
     return path
+
+
+def _file_mode() -> int:
+    # mkstemp creates 0600 files; an output file gets the usual permissions under the umask.
+    umask = os.umask(0)
+    os.umask(umask)
+    return 0o666 & ~umask
 
 
 class RobotView:
@@ -195,7 +203,7 @@ class RobotView:
         # Look at the arm from the front-left, a little above the shoulder.
         reach = _reach(self.robot)
         target = self._to_world(np.array([[0.45 * reach, 0.0, 0.5 * reach]]))[0]
-        camera = self._to_world(np.array([[1.9 * reach, 1.6 * reach, 1.1 * reach]]))[0]
+        camera = self._to_world(np.array([[1.5 * reach, 1.3 * reach, 0.9 * reach]]))[0]
         self.meshcat.SetCameraPose(camera, target)
 
     def show(self, q) -> None:

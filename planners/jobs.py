@@ -1,0 +1,700 @@
+"""Planning jobs: a YAML file of moves → one timed trajectory with a report per move.
+
+A job names a robot, optionally overrides its tool and base, gives a start
+configuration and a list of moves, PTP (joint space, to joints or to a TCP
+pose) or LIN (a straight TCP line at a travel speed, or a re-orientation
+about a fixed TCP).  :func:`load_job` reads and checks a file;
+:func:`run_job` plans every move with :func:`planners.line` /
+:func:`planners.joint_move`, times each with :func:`planners.retime` and
+chains them into one :class:`~planners.trajectory.Trajectory`.
+
+Job file schema
+---------------
+Units are in the keys (``_mm`` millimetres, ``_deg`` degrees, ``_mm_s``
+mm/s, ``_deg_s`` deg/s, ``_hz`` Hz, ``_kg`` kg).  ``?`` marks an optional
+key.  TCP poses are in the robot base frame B (as :func:`drake6r.fk`
+returns them), or in ``work_frame`` when one is given::
+
+    robot: hk6r                  # a model name, or a model file (relative to the job file)
+    description?: str
+    tool?:                       # replaces the model's tool
+      name?: str
+      xyz_mm: [x, y, z]          # TCP in the flange frame
+      rpy_deg: [r, p, y]
+      mass_kg?: float
+      com_mm?: [x, y, z]
+    base?:                       # robot base in the world (display, simulation)
+      xyz_mm: [x, y, z]
+      rpy_deg: [r, p, y]
+    work_frame?:                 # frame of the move targets, in the base frame
+      xyz_mm: [x, y, z]
+      rpy_deg: [r, p, y]
+    start_deg: [q1, ..., q6]     # start configuration
+    limits?:
+      velocity_scale?: 1.0       # fractions (0, 1] of the model's joint limits
+      acceleration_scale?: 1.0
+      torque_limits?: false      # also respect the actuator effort limits
+      torque_scale?: 1.0
+    sample_rate_hz?: 100         # output trajectory sampling (CSV, plots)
+    moves:
+      - type: ptp                # joint-space move
+        name?: str
+        joints_deg: [6]          # either joints ...
+        xyz_mm: [3]              # ... or a TCP pose (IK nearest the current joints)
+        rpy_deg: [3]
+        branch?: str             # IK branch label for a pose target, e.g. "front/up/noflip"
+        velocity_scale?: float   # per-move scale, times the job's
+        acceleration_scale?: float
+        dwell_s?: 0.0            # hold still after the move (e.g. arc ignition), s
+      - type: lin                # straight TCP line (slerp of the orientation)
+        name?: str
+        xyz_mm?: [3]             # target position (default: keep the position)
+        rpy_deg?: [3]            # target orientation (default: keep the orientation)
+        speed_mm_s?: float       # TCP travel speed cap (the weld speed)
+        angular_speed_deg_s?: float
+        velocity_scale?: float
+        acceleration_scale?: float
+        dwell_s?: 0.0
+
+Errors in a job file are :class:`~drake6r.errors.InputError` naming the
+file, the line, the move (``moves[2] 'seam 1'``) and the key.  A target
+out of reach is not an input error but a planning outcome: the
+:class:`JobResult` has status ``"unreachable"`` and a reason naming the move.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import types
+import typing
+from dataclasses import MISSING, dataclass, field, fields
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from drake6r.errors import Drake6rError, InputError
+from drake6r.robot import Robot
+
+log = logging.getLogger(__name__)
+
+#: ``"ok"``; ``"unreachable"`` (a target has no IK solution within limits);
+#: ``"line_infeasible"`` (a LIN leaves reach, meets a singularity or a joint limit on the way);
+#: ``"infeasible"`` (no timing satisfies the limits).
+JOB_STATUSES = ("ok", "unreachable", "line_infeasible", "infeasible")
+
+MOVE_TYPES = ("ptp", "lin")
+
+
+# -- the schema --------------------------------------------------------------------------------
+
+
+def _vec(n: int, *, default=MISSING, positive: bool = False):
+    """A field holding a list of ``n`` numbers."""
+    kw = {} if default is MISSING else {"default": default}
+    return field(metadata={"len": n, "positive": positive}, **kw)
+
+
+def _num(default=MISSING, *, positive: bool = False, fraction: bool = False):
+    kw = {} if default is MISSING else {"default": default}
+    return field(metadata={"positive": positive, "fraction": fraction}, **kw)
+
+
+@dataclass(frozen=True)
+class PoseSpec:
+    """A pose as position (mm) and roll/pitch/yaw (deg, Drake's RollPitchYaw)."""
+
+    xyz_mm: tuple = _vec(3)
+    rpy_deg: tuple = _vec(3)
+
+    def matrix(self) -> np.ndarray:
+        """The pose (4, 4) in metres."""
+        from drake6r.rpy import pose_from_xyz_rpy
+
+        return pose_from_xyz_rpy(np.asarray(self.xyz_mm) / 1000.0, np.radians(self.rpy_deg))
+
+
+@dataclass(frozen=True)
+class ToolSpec:
+    """A tool override: TCP pose in the flange frame, mass and centre of mass."""
+
+    xyz_mm: tuple = _vec(3)
+    rpy_deg: tuple = _vec(3)
+    name: str = "tool"
+    mass_kg: float = _num(0.0)
+    com_mm: tuple = _vec(3, default=(0.0, 0.0, 0.0))
+
+
+@dataclass(frozen=True)
+class LimitsSpec:
+    """Scale factors of the model's limits for the whole job."""
+
+    velocity_scale: float = _num(1.0, fraction=True)
+    acceleration_scale: float = _num(1.0, fraction=True)
+    torque_limits: bool = False
+    torque_scale: float = _num(1.0, fraction=True)
+
+
+@dataclass(frozen=True)
+class Move:
+    """One move of a job (see the module docstring for the keys)."""
+
+    type: str
+    name: str = ""
+    joints_deg: tuple | None = _vec(6, default=None)
+    xyz_mm: tuple | None = _vec(3, default=None)
+    rpy_deg: tuple | None = _vec(3, default=None)
+    branch: str | None = None
+    speed_mm_s: float | None = _num(None, positive=True)
+    angular_speed_deg_s: float | None = _num(None, positive=True)
+    velocity_scale: float | None = _num(None, fraction=True)
+    acceleration_scale: float | None = _num(None, fraction=True)
+    dwell_s: float = _num(0.0)
+
+    @property
+    def label(self) -> str:
+        return f"{self.type} {self.name!r}" if self.name else self.type
+
+
+@dataclass(frozen=True)
+class JobSpec:
+    """The job file's content, checked, before the robot is resolved."""
+
+    robot: str
+    start_deg: tuple = _vec(6)
+    moves: tuple = ()
+    description: str = ""
+    tool: ToolSpec | None = None
+    base: PoseSpec | None = None
+    work_frame: PoseSpec | None = None
+    limits: LimitsSpec = field(default_factory=LimitsSpec)
+    sample_rate_hz: float = _num(100.0, positive=True)
+
+
+@dataclass(frozen=True, eq=False)
+class Job:
+    """A loaded planning job.
+
+    Attributes
+    ----------
+    spec : JobSpec
+        The file's content.
+    robot : Robot
+        The model with the job's tool and base applied.
+    q_start : ndarray, shape (6,)
+        Start configuration, rad.
+    X_BW : ndarray, shape (4, 4)
+        Pose of the work frame (targets) in the base frame; identity by default.
+    source : str
+        Where the job came from (file path or ``"<dict>"``), for messages.
+    """
+
+    spec: JobSpec
+    robot: Robot
+    q_start: np.ndarray
+    X_BW: np.ndarray
+    source: str = "<dict>"
+
+    @property
+    def moves(self) -> tuple:
+        return self.spec.moves
+
+    def where(self, index: int) -> str:
+        """``"weld_seam.yaml: moves[2] lin 'seam 1'"``, for messages."""
+        return f"{self.source}: moves[{index}] {self.spec.moves[index].label}"
+
+
+# -- the strict loader ---------------------------------------------------------------------------
+
+
+class _Node:
+    """A YAML value with the line it starts on (1-based)."""
+
+    __slots__ = ("value", "line")
+
+    def __init__(self, value, line):
+        self.value = value
+        self.line = line
+
+
+def _compose(text: str, source: str):
+    """Parse YAML into nested _Node values (dicts of str → _Node, lists of _Node)."""
+    try:
+        root = yaml.compose(text, Loader=yaml.SafeLoader)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark is not None else ""
+        problem = getattr(exc, "problem", None) or str(exc)
+        raise InputError(f"{source}: not valid YAML{where}: {problem}") from None
+    if root is None:
+        raise InputError(f"{source}: the file is empty; "
+                         "expected a mapping with 'robot', 'start_deg' and 'moves'")
+    constructor = yaml.SafeLoader("")
+
+    def convert(node):
+        line = node.start_mark.line + 1
+        if isinstance(node, yaml.MappingNode):
+            out = {}
+            for k, v in node.value:
+                key = constructor.construct_object(k, deep=True)
+                if not isinstance(key, str):
+                    raise InputError(f"{source}: line {k.start_mark.line + 1}: "
+                                     f"expected a text key, got {key!r}")
+                if key in out:
+                    raise InputError(f"{source}: line {k.start_mark.line + 1}: key '{key}' appears twice")
+                out[key] = convert(v)
+            return _Node(out, line)
+        if isinstance(node, yaml.SequenceNode):
+            return _Node([convert(v) for v in node.value], line)
+        return _Node(constructor.construct_object(node, deep=True), line)
+
+    return convert(root)
+
+
+def _type_name(tp) -> str:
+    return {str: "text", float: "a number", int: "an integer", bool: "true/false"}.get(tp, str(tp))
+
+
+def _read(cls, node: _Node, where: str, source: str):
+    """Build dataclass ``cls`` from a mapping node, rejecting unknown keys and wrong types."""
+    hints = typing.get_type_hints(cls)
+    if not isinstance(node.value, dict):
+        raise InputError(f"{source}: line {node.line}: {where or 'the file'}: expected a mapping, "
+                         f"got {_describe(node.value)}")
+    known = {f.name: f for f in fields(cls)}
+    unknown = [k for k in node.value if k not in known]
+    if unknown:
+        k = unknown[0]
+        raise InputError(f"{source}: line {node.value[k].line}: {where}{'.' if where else ''}{k}: "
+                         f"unknown key '{k}'; expected one of {', '.join(sorted(known))}")
+    kwargs = {}
+    for name, f in known.items():
+        key = f"{where}.{name}" if where else name
+        if name not in node.value:
+            if f.default is MISSING and f.default_factory is MISSING:
+                raise InputError(f"{source}: line {node.line}: {where or 'the file'}: "
+                                 f"missing required key '{name}'")
+            continue
+        kwargs[name] = _value(hints[name], f, node.value[name], key, source)
+    return cls(**kwargs)
+
+
+def _describe(value) -> str:
+    if isinstance(value, dict):
+        return "a mapping"
+    if isinstance(value, list):
+        return f"a list of {len(value)}"
+    return f"{value!r} ({type(value).__name__})"
+
+
+def _value(tp, f, node: _Node, key: str, source: str):
+    at = f"{source}: line {node.line}: {key}"
+    v = node.value
+    optional = False
+    if typing.get_origin(tp) in (typing.Union, types.UnionType):
+        args = [a for a in typing.get_args(tp) if a is not type(None)]
+        optional = len(args) < len(typing.get_args(tp))
+        tp = args[0]
+    if v is None:
+        if optional:
+            return None
+        raise InputError(f"{at}: expected a value, got nothing (null)")
+    meta = f.metadata
+    if tp is tuple and "len" in meta:
+        n = meta["len"]
+        if not isinstance(v, list) or len(v) != n:
+            raise InputError(f"{at}: expected a list of {n} numbers, got {_describe(v)}")
+        return tuple(_number(item.value, f"{source}: line {item.line}: {key}[{i}]")
+                     for i, item in enumerate(v))
+    if tp is tuple:  # the moves
+        if not isinstance(v, list):
+            raise InputError(f"{at}: expected a list of moves, got {_describe(v)}")
+        moves = []
+        for i, item in enumerate(v):
+            move = _read(Move, item, f"{key}[{i}]", source)
+            moves.append(_check_move(move, f"{source}: line {item.line}: {key}[{i}] {move.label}"))
+        return tuple(moves)
+    if isinstance(tp, type) and hasattr(tp, "__dataclass_fields__"):
+        return _read(tp, node, key, source)
+    if tp is bool:
+        if not isinstance(v, bool):
+            raise InputError(f"{at}: expected true or false, got {_describe(v)}")
+        return v
+    if tp is str:
+        if not isinstance(v, str):
+            raise InputError(f"{at}: expected text, got {_describe(v)}")
+        return v
+    if tp is float:
+        x = _number(v, at)
+        if meta.get("positive") and not x > 0:
+            raise InputError(f"{at}: expected a value > 0, got {x!r}")
+        if meta.get("fraction") and not 0 < x <= 1:
+            raise InputError(f"{at}: expected a fraction in (0, 1], got {x!r}")
+        return x
+    raise InputError(f"{at}: cannot read {_type_name(tp)}")  # pragma: no cover - schema error
+
+
+def _number(v, at: str) -> float:
+    if isinstance(v, bool) or not isinstance(v, int | float):
+        raise InputError(f"{at}: expected a number, got {_describe(v)}")
+    x = float(v)
+    if not math.isfinite(x):
+        raise InputError(f"{at}: expected a finite number, got {v!r}")
+    return x
+
+
+def _check_move(move: Move, at: str) -> Move:
+    if move.type not in MOVE_TYPES:
+        raise InputError(f"{at}: type: expected one of {', '.join(MOVE_TYPES)}, got {move.type!r}")
+    has_pose = move.xyz_mm is not None or move.rpy_deg is not None
+    if move.type == "ptp":
+        if (move.joints_deg is None) == (not has_pose):
+            raise InputError(f"{at}: expected either joints_deg or xyz_mm + rpy_deg as the target, "
+                             f"got {'both' if has_pose else 'neither'}")
+        if has_pose and (move.xyz_mm is None or move.rpy_deg is None):
+            raise InputError(f"{at}: a PTP pose target needs both xyz_mm and rpy_deg")
+        for key in ("speed_mm_s", "angular_speed_deg_s"):
+            if getattr(move, key) is not None:
+                raise InputError(f"{at}: {key}: a TCP speed applies to lin moves only; "
+                                 "scale a ptp move with velocity_scale")
+        if move.branch is not None and move.joints_deg is not None:
+            raise InputError(f"{at}: branch: applies to a pose target, not to joints_deg")
+    else:
+        if move.joints_deg is not None:
+            raise InputError(f"{at}: joints_deg: a lin move goes to a pose (xyz_mm and/or rpy_deg)")
+        if not has_pose:
+            raise InputError(f"{at}: expected a target: xyz_mm and/or rpy_deg")
+        if move.branch is not None:
+            raise InputError(f"{at}: branch: a lin move keeps the branch it starts in")
+    if move.dwell_s < 0:
+        raise InputError(f"{at}: dwell_s: expected a time >= 0 s, got {move.dwell_s!r}")
+    return move
+
+
+def job_from_dict(data: dict, *, source: str = "<dict>", base_dir=None) -> Job:
+    """A :class:`Job` from already parsed YAML data (see :func:`load_job`)."""
+    text = yaml.safe_dump(data, sort_keys=False)
+    return _job_from_text(text, source, Path(base_dir) if base_dir is not None else Path.cwd())
+
+
+def load_job(path) -> Job:
+    """Read and check a job file.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        A YAML job file (schema in the module docstring).
+
+    Returns
+    -------
+    Job
+        With the robot resolved (tool and base applied) and the start checked
+        against the joint limits.
+
+    Raises
+    ------
+    InputError
+        Missing file, invalid YAML, unknown or missing key, wrong type or
+        length, a value out of range, an unknown robot, a start outside the
+        joint limits: the message names the file, line, move and key.
+    """
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise InputError(f"{path}: cannot read the job file ({exc.strerror})") from None
+    return _job_from_text(text, str(path), path.parent)
+
+
+def _job_from_text(text: str, source: str, base_dir: Path) -> Job:
+    import drake6r
+    from drake6r.robot import Tool
+    from drake6r.rpy import pose_from_xyz_rpy
+
+    root = _compose(text, source)
+    spec = _read(JobSpec, root, "", source)
+    line = {k: v.line for k, v in root.value.items()}
+    if not spec.moves:
+        raise InputError(f"{source}: line {line.get('moves', root.line)}: moves: expected at least one move")
+    robot_ref = spec.robot
+    candidate = base_dir / robot_ref
+    if robot_ref.endswith((".yaml", ".yml")) and candidate.is_file():
+        robot_ref = str(candidate)
+    try:
+        robot = drake6r.load_robot(robot_ref)
+    except Drake6rError as exc:
+        raise InputError(f"{source}: line {line['robot']}: robot: {exc}") from None
+    if spec.tool is not None:
+        t = spec.tool
+        robot = robot.with_tool(Tool(
+            X_FT=pose_from_xyz_rpy(np.asarray(t.xyz_mm) / 1000.0, np.radians(t.rpy_deg)),
+            mass=t.mass_kg, p_FTcm=np.asarray(t.com_mm) / 1000.0, name=t.name,
+        ))
+    if spec.base is not None:
+        robot = robot.with_base(spec.base.matrix())
+    q_start = np.radians(spec.start_deg)
+    _check_in_limits(robot, q_start, f"{source}: line {line['start_deg']}: start_deg")
+    for i, move in enumerate(spec.moves):
+        if move.joints_deg is not None:
+            _check_in_limits(robot, np.radians(move.joints_deg),
+                             f"{source}: moves[{i}] {move.label}: joints_deg")
+    X_BW = spec.work_frame.matrix() if spec.work_frame is not None else np.eye(4)
+    return Job(spec=spec, robot=robot, q_start=q_start, X_BW=X_BW, source=source)
+
+
+def _check_in_limits(robot: Robot, q: np.ndarray, at: str):
+    bad = np.flatnonzero((q < robot.q_lower - 1e-12) | (q > robot.q_upper + 1e-12))
+    if bad.size:
+        j = int(bad[0])
+        raise InputError(
+            f"{at}: joint {j + 1} ({robot.joint_names[j]}) = {math.degrees(q[j]):.3f} deg is outside "
+            f"its range [{math.degrees(robot.q_lower[j]):.1f}, {math.degrees(robot.q_upper[j]):.1f}] deg"
+        )
+
+
+# -- planning --------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True, eq=False)
+class MoveReport:
+    """How one move of a job was planned and timed.
+
+    Attributes
+    ----------
+    index : int
+        0-based position in the job's moves.
+    name, type : str
+        The move's name and ``"ptp"`` / ``"lin"``.
+    status : str
+        ``"ok"``, ``"zero_length"`` (nothing to do), ``"not_planned"`` (an
+        earlier move failed), or the failure (:data:`JOB_STATUSES`).
+    reason : str
+    X_goal : ndarray, shape (4, 4)
+        Target TCP pose in the base frame, m (for a joint target: its FK).
+    t_start, duration : float
+        s; NaN when not planned.  ``duration`` excludes the dwell.
+    dwell : float
+        s.
+    commanded_speed : float or None
+        LIN travel speed cap, m/s.
+    path : JointPath or None
+    timing : TimingResult or None
+    """
+
+    index: int
+    name: str
+    type: str
+    status: str
+    reason: str
+    X_goal: np.ndarray
+    t_start: float = math.nan
+    duration: float = math.nan
+    dwell: float = 0.0
+    commanded_speed: float | None = None
+    path: object = None
+    timing: object = None
+
+    @property
+    def report(self):
+        """The :class:`~planners.timing.TimingReport`, or None."""
+        return None if self.timing is None else self.timing.report
+
+    @property
+    def warnings(self) -> tuple[str, ...]:
+        out = tuple(self.path.warnings) if self.path is not None else ()
+        if self.report is not None:
+            out += tuple(self.report.warnings)
+        return out
+
+
+@dataclass(frozen=True, eq=False)
+class JobResult:
+    """Outcome of :func:`run_job`.
+
+    Attributes
+    ----------
+    job : Job
+    status : str
+        One of :data:`JOB_STATUSES`.
+    reason : str
+        When not ok: the file, the move, the key and why.
+    move_index : int or None
+        The failing move.
+    trajectory : Trajectory or None
+        The whole motion sampled at the job's rate, with torques (N·m); None
+        unless ok.
+    moves : tuple of MoveReport
+        One per move of the job.
+    """
+
+    job: Job
+    status: str
+    reason: str = ""
+    move_index: int | None = None
+    trajectory: object = None
+    moves: tuple = ()
+
+    @property
+    def ok(self) -> bool:
+        return self.status == "ok"
+
+    @property
+    def robot(self) -> Robot:
+        return self.job.robot
+
+    def seams(self) -> list[tuple[np.ndarray, np.ndarray]]:
+        """Start and end TCP positions (3,) in m, base frame, of every LIN move that translates."""
+        out = []
+        for m in self.moves:
+            if m.type == "lin" and m.path is not None and m.path.segment is not None:
+                seg = m.path.segment
+                if not seg.rotation_only:
+                    out.append((seg.pose_at(seg.s_end * 0.0)[:3, 3], seg.pose_at(seg.s_end)[:3, 3]))
+        return out
+
+    def summary(self) -> str:
+        """The plan as a table: moves, durations, peak limit use, speed shortfalls, warnings."""
+        head = (f"{'#':>2} {'move':<6} {'name':<18} {'status':<12} {'start s':>8} {'time s':>8} "
+                f"{'speed mm/s':>10} {'max TCP':>8} {'vel %':>6} {'acc %':>6} {'torq %':>6}")
+        lines = [f"job {self.job.source}: robot {self.robot.name}, {len(self.moves)} moves", head,
+                 "-" * len(head)]
+        for m in self.moves:
+            rep = m.report
+            speed = f"{1000 * m.commanded_speed:.1f}" if m.commanded_speed else "-"
+            if rep is not None:
+                tcp = f"{1000 * rep.max_tcp_speed:.1f}"
+                vel = f"{100 * np.max(rep.peak_velocity):.0f}"
+                acc = f"{100 * np.max(rep.peak_acceleration):.0f}"
+                torq = f"{100 * np.max(rep.peak_torque):.0f}" if rep.peak_torque is not None else "-"
+            else:
+                tcp = vel = acc = torq = "-"
+            t0 = f"{m.t_start:.3f}" if math.isfinite(m.t_start) else "-"
+            dur = f"{m.duration:.3f}" if math.isfinite(m.duration) else "-"
+            lines.append(f"{m.index:>2} {m.type:<6} {m.name[:18]:<18} {m.status:<12} {t0:>8} {dur:>8} "
+                         f"{speed:>10} {tcp:>8} {vel:>6} {acc:>6} {torq:>6}")
+        if self.trajectory is not None:
+            lines.append(f"total {self.trajectory.duration:.3f} s, {len(self.trajectory)} samples "
+                         f"at {self.job.spec.sample_rate_hz:g} Hz")
+        notes = []
+        for m in self.moves:
+            if m.report is not None:
+                notes += [f"move {m.index} {m.name}: speed shortfall: {st.describe()}"
+                          for st in m.report.shortfalls]
+            notes += [f"move {m.index} {m.name}: warning: {w}" for w in m.warnings]
+        lines += notes
+        lines.append(f"status: {self.status}" + (f": {self.reason}" if self.reason else ""))
+        return "\n".join(lines)
+
+
+def _targets(job: Job) -> list[np.ndarray]:
+    """The TCP target pose (4, 4), base frame, of every move, resolving kept position/orientation."""
+    from drake6r.kinematics import fk
+    from drake6r.rpy import rpy_to_rotation
+    from drake6r.transforms import invert_pose
+
+    X_WB = invert_pose(job.X_BW)
+    X = fk(job.robot, job.q_start)
+    out = []
+    for move in job.moves:
+        if move.joints_deg is not None:
+            X = fk(job.robot, np.radians(move.joints_deg))
+        else:
+            # A LIN may keep the current position or orientation: take the current pose in the
+            # work frame, replace what the move gives, and go back to the base frame.
+            X_W = X_WB @ X
+            if move.xyz_mm is not None:
+                X_W[:3, 3] = np.asarray(move.xyz_mm) / 1000.0
+            if move.rpy_deg is not None:
+                X_W[:3, :3] = rpy_to_rotation(np.radians(move.rpy_deg))
+            X = job.X_BW @ X_W
+        out.append(X)
+    return out
+
+
+def run_job(job: Job, *, with_torques: bool = True) -> JobResult:
+    """Plan, time and chain every move of a job.
+
+    Parameters
+    ----------
+    job : Job
+        From :func:`load_job` (or :func:`job_from_dict`).
+    with_torques : bool
+        Compute the joint torques of the sampled trajectory (Drake inverse
+        dynamics, gravity included) for reports and plots.
+
+    Returns
+    -------
+    JobResult
+        ``status`` ``"ok"`` with the trajectory sampled at
+        ``job.spec.sample_rate_hz``; otherwise the failing move and why.  A
+        failure is a status, not an exception.
+    """
+    from planners.chaining import chain_moves, lin, ptp
+
+    spec = job.spec
+    targets = _targets(job)
+    moves = []
+    for move, X_goal in zip(spec.moves, targets, strict=True):
+        timing = {}
+        vs = spec.limits.velocity_scale * (move.velocity_scale or 1.0)
+        acs = spec.limits.acceleration_scale * (move.acceleration_scale or 1.0)
+        timing.update(velocity_scale=vs, acceleration_scale=acs)
+        if move.type == "ptp":
+            target = np.radians(move.joints_deg) if move.joints_deg is not None else X_goal
+            moves.append(ptp(target, name=move.name, dwell=move.dwell_s, branch=move.branch, **timing))
+        else:
+            if move.speed_mm_s is not None:
+                timing["tcp_speed"] = move.speed_mm_s / 1000.0
+            if move.angular_speed_deg_s is not None:
+                timing["tcp_angular_speed"] = math.radians(move.angular_speed_deg_s)
+            moves.append(lin(X_goal, name=move.name, dwell=move.dwell_s, **timing))
+    torque = {}
+    if spec.limits.torque_limits:
+        torque = {"torque_limits": True, "torque_scale": spec.limits.torque_scale}
+    chain = chain_moves(job.robot, moves, job.q_start, **torque)
+
+    reports = []
+    for k, (move, X_goal) in enumerate(zip(spec.moves, targets, strict=True)):
+        speed = move.speed_mm_s / 1000.0 if move.speed_mm_s is not None else None
+        common = dict(index=k, name=move.name, type=move.type, X_goal=X_goal, dwell=move.dwell_s,
+                      commanded_speed=speed)
+        if k >= len(chain.paths):
+            reports.append(MoveReport(status="not_planned", reason="an earlier move failed", **common))
+            continue
+        path = chain.paths[k]
+        timing = chain.timings[k] if k < len(chain.timings) else None
+        if not path.ok and path.status != "zero_length":
+            status, reason = path.status, path.reason
+        elif timing is not None and timing.status not in ("ok", "zero_length"):
+            status, reason = timing.status, timing.reason
+        else:
+            status, reason = path.status, path.reason
+        t_start = float(chain.start_times[k]) if k < len(chain.start_times) else math.nan
+        duration = math.nan
+        if timing is not None and timing.trajectory is not None:
+            duration = timing.trajectory.duration
+        reports.append(MoveReport(status=status, reason=reason, t_start=t_start, duration=duration,
+                                  path=path, timing=timing, **common))
+    if not chain.ok:
+        k = chain.move_index
+        move = spec.moves[k]
+        key = "joints_deg" if move.joints_deg is not None else (
+            "xyz_mm, rpy_deg" if move.xyz_mm is not None and move.rpy_deg is not None
+            else "xyz_mm" if move.xyz_mm is not None else "rpy_deg")
+        what = {"unreachable": "target out of reach", "line_infeasible": "the line cannot be followed",
+                "infeasible": "no timing satisfies the limits"}.get(chain.status, chain.status)
+        reason = f"{job.where(k)}: {key}: {what}: {reports[k].reason}"
+        return JobResult(job, chain.status, reason, k, None, tuple(reports))
+    trajectory = chain.trajectory.sample(1.0 / spec.sample_rate_hz)
+    if with_torques:
+        from planners.dynamics import torques
+
+        trajectory = _with_tau(trajectory, torques(job.robot, trajectory))
+    return JobResult(job, "ok", "", None, trajectory, tuple(reports))
+
+
+def _with_tau(trajectory, tau):
+    import dataclasses
+
+    return dataclasses.replace(trajectory, tau=tau)

@@ -1,0 +1,239 @@
+"""Planning jobs: the strict loader's errors, and the welding job checked against FK by hand."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import drake6r
+import planners
+from drake6r.errors import InputError
+from drake6r.rpy import pose_from_xyz_rpy
+from planners.jobs import job_from_dict, load_job, run_job
+
+ROOT = Path(__file__).resolve().parents[1]
+WELD = ROOT / "examples" / "jobs" / "weld_seam.yaml"
+
+MINIMAL = """\
+robot: hk6r
+start_deg: [0, 20, 100, 0, 60, 0]
+moves:
+  - type: ptp
+    name: swing
+    joints_deg: [30, 10, 90, 0, 60, 0]
+"""
+
+
+def write(tmp_path, text, name="job.yaml") -> Path:
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+@pytest.fixture(scope="module")
+def weld():
+    return run_job(load_job(WELD))
+
+
+# -- loading ------------------------------------------------------------------------------------
+
+
+def test_weld_job_loads_with_its_values():
+    job = planners.load_job(WELD)
+    assert job.robot.name == "hk6r"
+    assert job.robot.tool is not None
+    np.testing.assert_allclose(job.q_start, np.radians([0, 20, 100, 0, 60, 0]))
+    assert [m.type for m in job.moves] == ["ptp", "lin", "lin", "lin", "lin", "lin", "ptp"]
+    assert job.moves[2].name == "seam 1" and job.moves[2].speed_mm_s == 10.0
+    np.testing.assert_allclose(job.X_BW[:3, 3], [1.0, 0.0, 0.3])
+
+
+def test_minimal_job_gets_defaults(tmp_path):
+    job = load_job(write(tmp_path, MINIMAL))
+    assert job.spec.limits.velocity_scale == 1.0
+    assert job.spec.sample_rate_hz == 100.0
+    assert job.moves[0].dwell_s == 0.0
+    np.testing.assert_array_equal(job.X_BW, np.eye(4))
+
+
+def test_job_from_dict_equals_file(tmp_path):
+    import yaml
+
+    a = load_job(write(tmp_path, MINIMAL))
+    b = job_from_dict(yaml.safe_load(MINIMAL))
+    assert a.spec == b.spec
+
+
+def test_tool_and_base_overrides(tmp_path):
+    text = MINIMAL + "tool:\n  xyz_mm: [0, 0, 200]\n  rpy_deg: [0, 0, 0]\n  mass_kg: 1.5\n" \
+                     "base:\n  xyz_mm: [100, 0, 0]\n  rpy_deg: [0, 0, 90]\n"
+    job = load_job(write(tmp_path, text))
+    np.testing.assert_allclose(job.robot.X_FT[:3, 3], [0, 0, 0.2])
+    assert job.robot.tool.mass == 1.5
+    np.testing.assert_allclose(job.robot.X_WB, pose_from_xyz_rpy([0.1, 0, 0], np.radians([0, 0, 90])))
+    # The TCP moved 200 mm along the flange z: FK says so.
+    X_F = drake6r.fk(job.robot, job.q_start, frame="flange")
+    np.testing.assert_allclose(drake6r.fk(job.robot, job.q_start)[:3, 3], X_F[:3, 3] + 0.2 * X_F[:3, 2])
+
+
+@pytest.mark.parametrize(
+    "text, expected",
+    [
+        (MINIMAL + "colour: red\n", ["job.yaml", "line 7", "unknown key 'colour'", "expected one of"]),
+        (MINIMAL + "    sped_mm_s: 10\n", ["moves[0]", "unknown key 'sped_mm_s'", "speed_mm_s"]),
+        (MINIMAL.replace("name: swing", "name: swing\n    velocity_scale: fast"),
+         ["moves[0].velocity_scale", "expected a number", "'fast'"]),
+        (MINIMAL.replace("[30, 10, 90, 0, 60, 0]", "[30, 10, 90]"),
+         ["moves[0].joints_deg", "expected a list of 6 numbers", "a list of 3"]),
+        (MINIMAL.replace("robot: hk6r\n", ""), ["missing required key 'robot'"]),
+        (MINIMAL.replace("robot: hk6r", "robot: hk7r"), ["line 1", "robot", "Unknown robot 'hk7r'"]),
+        (MINIMAL.replace("[0, 20, 100, 0, 60, 0]", "[0, 80, 100, 0, 60, 0]"),
+         ["start_deg", "joint 2", "joint_2", "80.000 deg", "outside"]),
+        (MINIMAL.replace("type: ptp", "type: circ"), ["moves[0]", "type", "ptp, lin", "'circ'"]),
+        (MINIMAL.replace("joints_deg: [30, 10, 90, 0, 60, 0]",
+                         "joints_deg: [30, 10, 90, 0, 60, 0]\n    xyz_mm: [1, 2, 3]\n    rpy_deg: [0, 0, 0]"),
+         ["moves[0] ptp 'swing'", "either joints_deg or xyz_mm + rpy_deg", "both"]),
+        (MINIMAL.replace("type: ptp", "type: lin"), ["moves[0] lin 'swing'", "joints_deg"]),
+        (MINIMAL + "limits:\n  velocity_scale: 1.5\n", ["limits.velocity_scale", "(0, 1]", "1.5"]),
+        (MINIMAL + "robot: kuka_kr6_r700_sixx\n", ["line 7", "key 'robot' appears twice"]),
+        ("robot: hk6r\nstart_deg: [0, 20, 100, 0, 60, 0]\nmoves: []\n",
+         ["line 3", "moves", "at least one move"]),
+        ("robot: hk6r\nstart_deg: [0, 0, 0, 0, 0, 0\nmoves: []\n", ["not valid YAML", "line"]),
+        ("", ["empty"]),
+        ("- just\n- a list\n", ["expected a mapping"]),
+    ],
+    ids=["unknown-top-key", "unknown-move-key", "wrong-type", "wrong-length", "missing-key", "unknown-robot",
+         "start-outside-limits", "unknown-move-type", "ptp-two-targets", "lin-to-joints", "scale-range",
+         "duplicate-key", "no-moves", "malformed-yaml", "empty", "not-a-mapping"],
+)
+def test_bad_job_files_name_file_move_and_key(tmp_path, text, expected):
+    path = write(tmp_path, text)
+    with pytest.raises(InputError) as info:
+        load_job(path)
+    message = str(info.value)
+    assert message.startswith(str(path)), message
+    for part in expected:
+        assert part in message, f"{part!r} not in {message!r}"
+
+
+def test_missing_file_is_input_error(tmp_path):
+    with pytest.raises(InputError, match="cannot read the job file"):
+        load_job(tmp_path / "nothing.yaml")
+
+
+# -- planning -----------------------------------------------------------------------------------
+
+
+def test_weld_job_is_ok_and_continuous(weld):
+    assert weld.ok, weld.reason
+    tr = weld.trajectory
+    assert [m.status for m in weld.moves] == ["ok"] * 7
+    np.testing.assert_allclose(tr.q[0], np.radians([0, 20, 100, 0, 60, 0]), atol=1e-9)
+    np.testing.assert_allclose(tr.q[-1], np.radians([0, 20, 100, 0, 60, 0]), atol=1e-9)
+    np.testing.assert_allclose(tr.qd[[0, -1]], 0.0, atol=1e-9)
+    # Sampled at 50 Hz, the last sample at the very end.
+    np.testing.assert_allclose(np.diff(tr.t)[:-1], 1.0 / 50.0, rtol=1e-6, atol=1e-9)
+    assert 0 < tr.t[-1] - tr.t[-2] <= 1.0 / 50.0 + 1e-9
+    # Moves follow each other, with the 0.5 s dwell after the touch-down.
+    for a, b in zip(weld.moves[:-1], weld.moves[1:], strict=True):
+        assert b.t_start == pytest.approx(a.t_start + a.duration + a.dwell, abs=1e-9)
+    assert weld.moves[1].dwell == 0.5
+    assert tr.duration == pytest.approx(sum(m.duration + m.dwell for m in weld.moves), abs=1e-6)
+
+
+def test_weld_targets_are_the_work_frame_poses_by_hand(weld):
+    # Work frame at (1000, 0, 300) mm: the seam corners in the base frame, worked out by hand.
+    corners_mm = {1: [1000, -100, 300], 2: [1000, 100, 300], 4: [850, 100, 300], 5: [850, 100, 380]}
+    for k, p in corners_mm.items():
+        np.testing.assert_allclose(weld.moves[k].X_goal[:3, 3], np.array(p) / 1000.0, atol=1e-12)
+    R_down = pose_from_xyz_rpy([0, 0, 0], np.radians([180, -20, 0]))[:3, :3]
+    np.testing.assert_allclose(weld.moves[2].X_goal[:3, :3], R_down, atol=1e-12)
+    # The re-orientation keeps the position and turns the torch by 90 deg of yaw.
+    np.testing.assert_allclose(weld.moves[3].X_goal[:3, 3], weld.moves[2].X_goal[:3, 3], atol=1e-12)
+    R_turned = pose_from_xyz_rpy([0, 0, 0], np.radians([180, -20, 90]))[:3, :3]
+    np.testing.assert_allclose(weld.moves[3].X_goal[:3, :3], R_turned, atol=1e-12)
+
+
+def _on_move(weld, k, n=200):
+    m = weld.moves[k]
+    t = np.linspace(m.t_start, m.t_start + m.duration, n)
+    q, qd, _ = weld.trajectory.at(t)
+    return t, q, qd
+
+
+def test_seams_are_straight_at_weld_speed_by_fk(weld):
+    from planners.tcp import tcp_twist
+
+    robot = weld.robot
+    for k in (2, 4):
+        _, q, qd = _on_move(weld, k)
+        X = drake6r.fk(robot, q)
+        a = weld.moves[k - 1].X_goal[:3, 3]
+        b = weld.moves[k].X_goal[:3, 3]
+        u = (b - a) / np.linalg.norm(b - a)
+        d = X[:, :3, 3] - a
+        off_line = np.linalg.norm(d - np.outer(d @ u, u), axis=1)
+        assert off_line.max() < 2e-4, off_line.max()  # line tolerance 0.1 mm, plus the spline
+        np.testing.assert_allclose(X[-1, :3, 3], b, atol=1e-6)
+        # Orientation held along the seam.
+        R = weld.moves[k].X_goal[:3, :3]
+        assert np.abs(X[:, :3, :3] - R).max() < 2e-3
+        # Speed: never above 10 mm/s, and 10 mm/s in the middle.
+        _, v = tcp_twist(robot, q, qd)
+        speed = np.linalg.norm(v, axis=1)
+        assert speed.max() <= 0.010 * 1.01
+        mid = slice(len(speed) // 4, 3 * len(speed) // 4)
+        np.testing.assert_allclose(speed[mid], 0.010, rtol=0.01)
+        assert weld.moves[k].duration > 0.9 * np.linalg.norm(b - a) / 0.010
+
+
+def test_reorientation_keeps_the_torch_tip(weld):
+    _, q, _ = _on_move(weld, 3)
+    X = drake6r.fk(weld.robot, q)
+    p = weld.moves[3].X_goal[:3, 3]
+    assert np.linalg.norm(X[:, :3, 3] - p, axis=1).max() < 2e-4
+
+
+def test_torques_are_drake_inverse_dynamics(weld):
+    tr = weld.trajectory
+    rp = drake6r.build_plant(weld.robot, collision=False)
+    idx = np.linspace(0, len(tr) - 1, 7).astype(int)
+    np.testing.assert_allclose(tr.tau[idx], rp.inverse_dynamics(tr.q[idx], tr.qd[idx], tr.qdd[idx]),
+                               rtol=1e-9, atol=1e-9)
+
+
+def test_summary_table_lists_every_move(weld):
+    text = weld.summary()
+    for m in weld.moves:
+        assert m.name in text
+    assert "status: ok" in text
+    assert "10.0" in text  # commanded weld speed column
+
+
+def test_unreachable_target_is_a_status_naming_move_and_key(tmp_path):
+    text = MINIMAL + "  - type: lin\n    name: too far\n    xyz_mm: [3000, 0, 500]\n"
+    job = load_job(write(tmp_path, text))
+    result = run_job(job)
+    assert result.status == "unreachable"
+    assert result.move_index == 1
+    assert result.trajectory is None
+    for part in (str(tmp_path / "job.yaml"), "moves[1] lin 'too far'", "xyz_mm", "out of reach"):
+        assert part in result.reason, result.reason
+    assert [m.status for m in result.moves] == ["ok", "unreachable"]
+    assert "status: unreachable" in result.summary()
+
+
+def test_ptp_pose_target_lands_on_the_pose(tmp_path):
+    q_goal = np.radians([20, 30, 60, 10, 40, 0])
+    X = drake6r.fk(drake6r.load_robot("hk6r"), q_goal)
+    from drake6r.rpy import rpy
+
+    xyz = ", ".join(f"{v:.9f}" for v in 1000 * X[:3, 3])
+    r = ", ".join(f"{v:.9f}" for v in np.degrees(rpy(X)))
+    text = MINIMAL + f"  - type: ptp\n    xyz_mm: [{xyz}]\n    rpy_deg: [{r}]\n"
+    result = run_job(load_job(write(tmp_path, text)))
+    assert result.ok, result.reason
+    X_end = drake6r.fk(result.robot, result.trajectory.q[-1])
+    np.testing.assert_allclose(X_end, X, atol=1e-6)
