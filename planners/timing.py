@@ -442,10 +442,15 @@ def _slow_stretches(path, prof, robot, uses, speed, commanded, slow_tol, s_grid,
     return tuple(out)
 
 
-def _initial_grid(path: JointPath, n_min: int) -> np.ndarray:
+def _initial_grid(path: JointPath, n_min: int, n_max: int) -> np.ndarray:
     s = path.s
     g = s.copy()
-    if s.size - 1 < n_min:
+    if s.size - 1 > n_max:
+        # Thin the knots by index: keeps the planner's relative density (dense near
+        # singularities); the dense check afterwards refines wherever that is too coarse.
+        idx = np.unique(np.round(np.linspace(0, s.size - 1, n_max + 1)).astype(int))
+        g = s[idx]
+    elif s.size - 1 < n_min:
         # Uniform grid merged with the path's knots (the spline's q'' changes there).
         g = np.union1d(np.linspace(s[0], s[-1], n_min + 1), s)
     # Geometric refinement towards both ends: with constant s̈ per interval the
@@ -487,6 +492,7 @@ def retime(
     verify_per_interval: int = 10,
     verify_tolerance: float = 0.001,
     max_refinements: int = 4,
+    max_gridpoints: int = 400,
     slow_tolerance: float = 0.005,
     with_torques: bool | None = None,
     plant=None,
@@ -511,7 +517,10 @@ def retime(
         Path speed ṡ at the ends (units of s per second); 0 = at rest.
     gridpoints : int or array_like, optional
         Number of gridpoint intervals, or the grid itself (s values spanning
-        the path).  Default: the path's samples, at least 100 intervals.
+        the path).  Default: the path's samples (at least 100 intervals, at
+        most ``max_gridpoints``, thinned by index), refined geometrically
+        towards both ends so that the start and stop ramps are not stretched
+        over a whole sample interval.
     dt : float, optional
         Sample the returned trajectory at this period (e.g. 0.004 s);
         default: the gridpoint times.
@@ -525,6 +534,9 @@ def retime(
     max_refinements : int
         Grid refinements before giving up refining (the report then says how
         much a limit is exceeded).
+    max_gridpoints : int
+        Cap on the default grid's intervals before refinement (TOPP-RA time
+        is linear in the gridpoints).
     slow_tolerance : float
         A TCP speed below ``(1 − slow_tolerance) × tcp_speed`` counts as slow.
     with_torques : bool, optional
@@ -580,7 +592,7 @@ def retime(
         tau_lim = robot.limits.effort * torque_scale if torque_limits else None
 
     if gridpoints is None:
-        grid = _initial_grid(path, 100)
+        grid = _initial_grid(path, 100, int(max_gridpoints))
     elif np.ndim(gridpoints) == 0:
         n = int(gridpoints)
         if n < 2:

@@ -258,3 +258,25 @@ def test_bad_options_raise(hk6r_module):
         retime(robot, np.zeros((3, 6)))
     with pytest.raises(InputError, match="span"):
         retime(robot, path, gridpoints=np.linspace(0, 0.5, 10))
+
+
+def test_fast_dh_tcp_poses_match_fk(hk6r_module, rng):
+    from conftest import random_configurations
+
+    from planners.tcp import tcp_poses
+
+    qs = random_configurations(hk6r_module, 1500, rng).reshape(30, 50, 6)
+    np.testing.assert_allclose(tcp_poses(hk6r_module, qs), drake6r.fk(hk6r_module, qs), atol=1e-13)
+
+
+def test_thinned_default_grid_keeps_duration(hk6r_module):
+    # A densely sampled path: the default grid is thinned to max_gridpoints; the duration barely moves.
+    robot = hk6r_module
+    s = np.linspace(0.0, 1.0, 1201)
+    q = _curved_path(robot, n=25)(s)
+    dense = JointPath(s, q)
+    full = retime(robot, dense, max_gridpoints=2000)
+    thin = retime(robot, dense)
+    assert thin.report.gridpoints < full.report.gridpoints
+    assert thin.report.duration == pytest.approx(full.report.duration, rel=0.005)
+    assert check_motion(robot, thin.trajectory, per_interval=10).worst <= SLACK
