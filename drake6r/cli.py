@@ -33,6 +33,11 @@ def _format_pose(X) -> str:
 
 
 def _joints_arg(values, degrees: bool) -> np.ndarray:
+    from drake6r.errors import InputError
+
+    if len(values) != 6:
+        raise InputError(f"Expected 6 joint values q1..q6 in {'degrees' if degrees else 'rad'}, "
+                         f"got {len(values)}")
     q = np.array(values, dtype=float)
     return np.radians(q) if degrees else q
 
@@ -108,26 +113,33 @@ def cmd_fk(args) -> int:
 
 def cmd_ik(args) -> int:
     import drake6r
-    from drake6r.ik import BRANCH_LABELS, SINGULARITIES
+
+    # drake6r.ik is both a module and its function: import the function from the module.
+    from drake6r.ik import BRANCH_LABELS, SINGULARITIES, ik
     from drake6r.rpy import pose_from_xyz_rpy
 
     robot = drake6r.load_robot(args.robot)
-    xyz = np.array(args.xyz, dtype=float) / 1000.0
-    rpy = np.radians(np.array(args.rpy, dtype=float))
+    from drake6r.errors import InputError
+
+    for name in ("x", "y", "z", "roll", "pitch", "yaw"):
+        if not np.isfinite(getattr(args, name)):
+            raise InputError(f"Expected a finite {name} ({'mm' if name in 'xyz' else 'degrees'}), "
+                             f"got {getattr(args, name)}")
+    xyz = np.array([args.x, args.y, args.z]) / 1000.0
+    rpy = np.radians([args.roll, args.pitch, args.yaw])
     X = pose_from_xyz_rpy(xyz, rpy)
-    sol = drake6r.ik(robot, X)
+    sol = ik(robot, X)
     print(f"{robot.name} TCP target in the base frame:")
     print(_format_pose(X))
-    print(f"{'slot':>4} {'branch':<22} {'q1..q6 (deg)':<56} {'limits':<8} singular")
+    print(f"{'slot':>4} {'q1 .. q6 (deg)':<54} {'limits':<8} {'singular':<16} branch")
     for slot in range(8):
         if not sol.valid[slot]:
-            print(f"{slot:>4} {BRANCH_LABELS[slot]:<22} {'-- no solution --':<56}")
+            print(f"{slot:>4} {'-- no solution --':<54} {'-':<8} {'-':<16} {BRANCH_LABELS[slot]}")
             continue
-        q = np.degrees(sol.q[slot])
+        values = " ".join(f"{v:8.3f}" for v in np.degrees(sol.q[slot]))
         lim = "ok" if sol.within_limits[slot] else "OUTSIDE"
-        sing = ", ".join(n for n, s in zip(SINGULARITIES, sol.singular[slot], strict=True) if s) or "-"
-        values = " ".join(f"{v:8.3f}" for v in q)
-        print(f"{slot:>4} {BRANCH_LABELS[slot]:<22} {values}  {lim:<8} {sing}")
+        sing = ",".join(n for n, s in zip(SINGULARITIES, sol.singular[slot], strict=True) if s) or "-"
+        print(f"{slot:>4} {values:<54} {lim:<8} {sing:<16} {BRANCH_LABELS[slot]}")
     print(f"{int(sol.feasible.sum())} solution(s) within the joint limits: {sol.reason()}")
     if args.meshcat or args.html:
         view = _view(robot, args)
@@ -247,7 +259,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("fk", help="forward kinematics: pose and roll/pitch/yaw of a configuration")
     p.add_argument("robot", help="model name or path to a model YAML file")
-    p.add_argument("q", nargs=6, type=float, help="six joint values in degrees (--radians for rad)")
+    p.add_argument("q", nargs="+", type=float, metavar="q1..q6",
+                   help="six joint values in degrees (--radians for rad)")
     p.add_argument("--radians", dest="degrees", action="store_false", help="q is in radians")
     p.add_argument("--frame", choices=("tcp", "flange"), default="tcp")
     p.add_argument("--html", help="write the pose as a self-contained HTML scene")
@@ -259,16 +272,17 @@ def build_parser() -> argparse.ArgumentParser:
                                    "as x y z in mm and roll pitch yaw in degrees (Drake RollPitchYaw: "
                                    "R = Rz(yaw) Ry(pitch) Rx(roll)).")
     p.add_argument("robot", help="model name or path to a model YAML file")
-    p.add_argument("xyz", nargs=3, type=float, metavar=("x_mm", "y_mm", "z_mm"), help="TCP position, mm")
-    p.add_argument("rpy", nargs=3, type=float, metavar=("roll_deg", "pitch_deg", "yaw_deg"),
-                   help="TCP orientation, degrees")
+    for name in ("x", "y", "z"):
+        p.add_argument(name, type=float, help=f"TCP {name} in mm")
+    for name in ("roll", "pitch", "yaw"):
+        p.add_argument(name, type=float, help=f"TCP {name} in degrees")
     p.add_argument("--html", help="write every solution (translucent ghosts) as an HTML scene")
     _meshcat_options(p)
     p.set_defaults(func=cmd_ik)
 
     p = sub.add_parser("show", help="the robot in Meshcat with joint sliders and a live TCP read-out")
     p.add_argument("robot", help="model name or path to a model YAML file")
-    p.add_argument("--q", nargs=6, type=float, default=None, metavar="DEG",
+    p.add_argument("--q", nargs="+", type=float, default=None, metavar="DEG",
                    help="initial joint values, degrees")
     _meshcat_options(p, live_default=True)
     p.set_defaults(func=cmd_show)

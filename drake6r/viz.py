@@ -373,7 +373,8 @@ class RobotView:
     def _add_sliders(self, builder, on_tcp_pose):
         from pydrake.multibody.meshcat import JointSliders
 
-        sliders = builder.AddSystem(JointSliders(self.meshcat, self.plant.plant))
+        # A 0.1 deg step: whole tenths of a degree (as typed on the command line) stay exact.
+        sliders = builder.AddSystem(JointSliders(self.meshcat, self.plant.plant, step=np.radians(0.1)))
         readout = builder.AddSystem(_tcp_readout(self.robot, self.meshcat, on_tcp_pose))
         builder.Connect(self.plant.plant.get_state_output_port(self.plant.model_instance),
                         readout.get_input_port())

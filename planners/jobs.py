@@ -550,7 +550,7 @@ class JobResult:
             if m.type == "lin" and m.path is not None and m.path.segment is not None:
                 seg = m.path.segment
                 if not seg.rotation_only:
-                    out.append((seg.pose_at(seg.s_end * 0.0)[:3, 3], seg.pose_at(seg.s_end)[:3, 3]))
+                    out.append((seg.X_start[:3, 3].copy(), seg.X_goal[:3, 3].copy()))
         return out
 
     def summary(self) -> str:

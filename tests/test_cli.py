@@ -1,0 +1,187 @@
+"""The real console script in a subprocess: output and exit code of every command and bad input."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import drake6r
+
+ROOT = Path(__file__).resolve().parents[1]
+WELD = ROOT / "examples" / "jobs" / "weld_seam.yaml"
+
+SMALL_JOB = """\
+robot: hk6r
+start_deg: [0, 20, 100, 0, 60, 0]
+moves:
+  - type: ptp
+    name: swing
+    joints_deg: [30, 10, 90, 0, 60, 0]
+  - type: lin
+    name: down
+    xyz_mm: [900, 480, 1400]
+    speed_mm_s: 50
+"""
+
+
+def drake6r_command() -> list[str]:
+    """The installed console script beside this interpreter, else ``python -m drake6r``."""
+    script = Path(sys.executable).with_name("drake6r")
+    if script.is_file():
+        return [str(script)]
+    found = shutil.which("drake6r")
+    return [found] if found else [sys.executable, "-m", "drake6r"]
+
+
+def run(*args, timeout=180, cwd=None) -> subprocess.CompletedProcess:
+    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
+    return subprocess.run([*drake6r_command(), *map(str, args)], capture_output=True, text=True,
+                          timeout=timeout, cwd=cwd, env=env)
+
+
+def test_help_states_units_and_exit_codes():
+    out = run("--help")
+    assert out.returncode == 0
+    for cmd in ("plan", "fk", "ik", "show", "demo"):
+        assert cmd in out.stdout
+    assert "exit codes" in out.stdout
+    ik_help = run("ik", "--help").stdout
+    assert "mm" in ik_help and "degrees" in ik_help
+
+
+def test_fk_prints_the_pose_of_drake6r_fk():
+    q_deg = [10, 20, 90, 30, 40, 50]
+    out = run("fk", "hk6r", *q_deg)
+    assert out.returncode == 0, out.stderr
+    X = drake6r.fk(drake6r.load_robot("hk6r"), np.radians(q_deg))
+    for v in X[:3, 3] * 1000:
+        assert f"{v:.2f}" in out.stdout
+    assert "roll=" in out.stdout and "deg" in out.stdout
+
+
+def test_ik_lists_every_branch_and_contains_the_configuration():
+    robot = drake6r.load_robot("hk6r")
+    q = np.radians([10, 20, 60, 30, 40, 50])  # away from singularities
+    X = drake6r.fk(robot, q)
+    from drake6r.rpy import rpy
+
+    out = run("ik", "hk6r", *(X[:3, 3] * 1000), *np.degrees(rpy(X)))
+    assert out.returncode == 0, out.stderr
+    from drake6r.ik import BRANCH_LABELS
+
+    for label in BRANCH_LABELS:
+        assert label in out.stdout
+    rows = {}
+    for line in out.stdout.splitlines():
+        parts = line.split()
+        if len(parts) >= 9 and parts[0].isdigit() and parts[7] in ("ok", "OUTSIDE"):
+            rows[int(parts[0])] = (np.array([float(v) for v in parts[1:7]]), parts[7], parts[8])
+    # Every printed solution is a solution (FK back to the pose), and q itself is among them.
+    assert rows, out.stdout
+    for values, _, _ in rows.values():
+        np.testing.assert_allclose(drake6r.fk(robot, np.radians(values)), X, atol=5e-5)
+    assert any(np.allclose(v, np.degrees(q), atol=2e-3) and lim == "ok" and sing == "-"
+               for v, lim, sing in rows.values()), out.stdout
+    assert "solution(s) within the joint limits" in out.stdout
+
+
+def test_ik_unreachable_pose_exits_1_with_reason():
+    out = run("ik", "hk6r", 5000, 0, 0, 0, 0, 0)
+    assert out.returncode == 1
+    assert "0 solution(s)" in out.stdout
+    assert "reach" in out.stdout
+
+
+@pytest.mark.parametrize("args, needle", [
+    (("fk", "hk7r", 0, 0, 0, 0, 0, 0), "Unknown robot 'hk7r'"),
+    (("fk", "hk6r", 0, 0, 0), "Expected 6 joint values q1..q6 in degrees, got 3"),
+    (("fk", "hk6r", 0, 0, 0, 0, 0, "x"), "invalid float value"),
+    (("ik", "hk6r", 1, 2, 3, "nan", 0, 0), "Expected a finite roll (degrees), got nan"),
+    (("show", "no_such_robot", "--duration", "0"), "Unknown robot"),
+], ids=["unknown-robot", "too-few-joints", "not-a-number", "nan-pose", "show-unknown-robot"])
+def test_bad_command_line_exits_2(args, needle):
+    out = run(*args)
+    assert out.returncode == 2, (out.stdout, out.stderr)
+    assert needle in out.stderr, out.stderr
+
+
+def test_plan_writes_csv_plots_and_html(tmp_path):
+    job = tmp_path / "job.yaml"
+    job.write_text(SMALL_JOB)
+    out = run("plan", job, "--csv", tmp_path / "t.csv", "--plots", tmp_path / "plots",
+              "--html", tmp_path / "r.html")
+    assert out.returncode == 0, out.stderr
+    assert "swing" in out.stdout and "down" in out.stdout and "status: ok" in out.stdout
+    from planners.trajectory import Trajectory
+
+    tr = Trajectory.from_csv(tmp_path / "t.csv")
+    np.testing.assert_allclose(tr.q[0], np.radians([0, 20, 100, 0, 60, 0]), atol=1e-9)
+    np.testing.assert_allclose(tr.q[-2 if len(tr) > 1 else -1], tr.q[-1], atol=1e-2)
+    assert tr.tau is not None
+    for name in ("joints.png", "tcp_speed.png"):
+        png = (tmp_path / "plots" / name).read_bytes()
+        assert png[:8] == b"\x89PNG\r\n\x1a\n"
+    html = (tmp_path / "r.html").read_text()
+    assert html.lstrip().startswith("<!DOCTYPE html>")
+    assert "viewer.animator" in html  # the ?t= seek script
+    assert "ws://" not in html.split("<script id=\"embedded-json\">")[-1][:100]
+    assert not list(tmp_path.glob(".*.tmp")), "temporary files left behind"
+
+
+def _bad_job(tmp_path, text) -> Path:
+    path = tmp_path / "bad.yaml"
+    path.write_text(text)
+    return path
+
+
+@pytest.mark.parametrize("text, code, needles", [
+    ("robot: hk6r\nstart_deg: [0, 20\nmoves: []\n", 2, ["bad.yaml", "not valid YAML", "line 3"]),
+    (SMALL_JOB + "    sped_mm_s: 10\n", 2, ["bad.yaml", "moves[1]", "unknown key 'sped_mm_s'"]),
+    (SMALL_JOB.replace("robot: hk6r", "robot: hk7r"), 2, ["bad.yaml", "robot", "Unknown robot 'hk7r'"]),
+    (SMALL_JOB.replace("[900, 480, 1400]", "[3000, 0, 500]"), 1,
+     ["bad.yaml", "moves[1] lin 'down'", "xyz_mm", "out of reach"]),
+], ids=["malformed-yaml", "unknown-key", "unknown-robot", "unreachable-target"])
+def test_plan_bad_input_exit_code_and_message(tmp_path, text, code, needles):
+    html = tmp_path / "never.html"
+    out = run("plan", _bad_job(tmp_path, text), "--html", html, "--csv", tmp_path / "never.csv")
+    assert out.returncode == code, (out.stdout, out.stderr)
+    for needle in needles:
+        assert needle in out.stderr, out.stderr
+    assert out.stderr.startswith("error: ")
+    # Planning never writes a partial output.
+    assert not html.exists() and not (tmp_path / "never.csv").exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.yaml"]
+
+
+def test_plan_missing_file_exits_2(tmp_path):
+    out = run("plan", tmp_path / "none.yaml")
+    assert out.returncode == 2
+    assert "cannot read the job file" in out.stderr
+
+
+def test_demo_runs_the_weld_job(tmp_path):
+    # `make demo` runs `python -m drake6r demo`.
+    out = subprocess.run([sys.executable, "-m", "drake6r", "demo", "--out", tmp_path / "out"],
+                         capture_output=True, text=True, timeout=120, cwd=tmp_path)
+    assert out.returncode == 0, out.stderr
+    assert "seam 1" in out.stdout and "seam 2" in out.stdout and "status: ok" in out.stdout
+    for name in ("replay.html", "joints.png", "tcp_speed.png", "trajectory.csv"):
+        assert (tmp_path / "out" / name).is_file()
+        assert str(tmp_path / "out" / name) in out.stdout
+    assert (tmp_path / "out" / "replay.html").stat().st_size > 1_000_000
+
+
+def test_show_runs_for_its_duration_and_reads_out_the_tcp():
+    out = run("show", "hk6r", "--q", 0, 20, 100, 0, 60, 0, "--duration", 1.0)
+    assert out.returncode == 0, out.stderr
+    assert "Meshcat: http://localhost:" in out.stdout
+    X = drake6r.fk(drake6r.load_robot("hk6r"), np.radians([0, 20, 100, 0, 60, 0]))
+    line = next(li for li in out.stdout.splitlines() if li.startswith("TCP "))
+    assert f"{X[0, 3] * 1000:.2f}" in line and f"{X[2, 3] * 1000:.2f}" in line
+    assert "final q (deg): 0.000 20.000 100.000 0.000 60.000 0.000" in out.stdout
