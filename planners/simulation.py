@@ -251,6 +251,10 @@ class SimulationResult:
     robot : Robot
         The nominal robot.
     joint_names : tuple of str
+    status : {"ok", "diverged"}
+        ``"diverged"``: a joint ran far out of its range or speed (an unstable
+        loop); the arrays end there and ``reason`` says which joint and when.
+    reason : str
     """
 
     t: np.ndarray
@@ -274,6 +278,13 @@ class SimulationResult:
     accuracy: AccuracyReport
     robot: Robot = field(repr=False)
     joint_names: tuple = ()
+    status: str = "ok"
+    reason: str = ""
+
+    @property
+    def ok(self) -> bool:
+        """True when the simulation ran to the end without losing the trajectory."""
+        return self.status == "ok"
 
     @property
     def tcp_positions(self) -> np.ndarray:
@@ -459,10 +470,14 @@ def simulate(
     duration = float(t_traj[-1] - t0) + settle
     # The controller's sample grid, in simulation time τ = t − t0.
     n = max(int(np.floor(duration / dt + 1e-9)), 1) + 1
-    tau_grid = dt * np.arange(n)
-    if duration - tau_grid[-1] > 1e-9:
-        tau_grid = np.append(tau_grid, tau_grid[-1] + dt)
+    if duration - dt * (n - 1) > 1e-9:
+        n += 1  # cover the end: the last sample may lie up to one period past it (holding the end)
+    tau_grid = dt * np.arange(n)  # k·dt, as Drake times its periodic events
     q_ref, qd_ref, qdd_ref = _reference(trajectory, t0 + tau_grid)
+    for name, a in (("q", q_ref), ("qd", qd_ref), ("qdd", qdd_ref)):
+        if a.shape != (tau_grid.size, 6) or not np.all(np.isfinite(a)):
+            raise InputError(f"trajectory.at gave {name} of shape {a.shape} with non-finite values or the "
+                             f"wrong shape; expected finite ({tau_grid.size}, 6)")
 
     q_start = q_ref[0] if q0 is None else np.asarray(q0, dtype=float)
     gains = _as_gains(gains, robot, controller, q_start)
@@ -524,24 +539,41 @@ def simulate(
     integ = simulator.get_mutable_integrator()
     if integrator not in _FIXED_STEP:
         integ.set_target_accuracy(float(accuracy))
+    lost = _watch_for_divergence(simulator, diagram, plant, robot)
     simulator.Initialize()
-    simulator.AdvanceTo(float(tau_grid[-1]))
+    try:
+        # A hair past the last sample so that its log entry is surely published.
+        simulator.AdvanceTo(float(tau_grid[-1]) + 1e-6 * dt)
+    except RuntimeError as exc:  # e.g. the integrator cannot meet its accuracy any more
+        lost.setdefault("t", context.get_time())
+        lost.setdefault("why", f"the integrator failed ({exc})")
     wall = _time.perf_counter() - wall0
 
     xlog = state_log.FindLog(context)
     ulog = command_log.FindLog(context)
     x = xlog.data().T
-    tau_times = xlog.sample_times()
-    if x.shape[0] != tau_grid.size or not np.allclose(tau_times, tau_grid, atol=1e-9):
+    m = min(x.shape[0], tau_grid.size)
+    x = x[:m]
+    if lost:
+        # Keep the samples up to where the robot left the trajectory.
+        tau_grid, q_ref, qd_ref = tau_grid[:m], q_ref[:m], qd_ref[:m]
+        keep = np.all(np.isfinite(x), axis=1)
+        m = int(np.argmin(keep)) if not keep.all() else m
+        x, tau_grid, q_ref, qd_ref = x[:m], tau_grid[:m], q_ref[:m], qd_ref[:m]
+    if m < 1 or m != tau_grid.size or not np.allclose(xlog.sample_times()[:m], tau_grid, atol=1e-9):
         raise RuntimeError(f"simulation log has {x.shape[0]} samples, expected {tau_grid.size}")
     # The log at t_k records the hold's value *before* its update at t_k, i.e. the torque of
     # [t_k−1, t_k): shift by one so that row k is the torque applied from t_k on.
-    u = ulog.data().T
-    demand = np.vstack([u[1:], u[-1:]])
+    u = ulog.data().T[: m + 1]
+    demand = np.vstack([u[1:], u[-1:]])[:m]
     applied = np.clip(demand, -effort, effort)
     q_sim, qd_sim = x[:, :6], x[:, 6:]
-    if not np.all(np.isfinite(q_sim)):
-        raise RuntimeError("simulation diverged (non-finite joint positions)")
+    status, reason = "ok", ""
+    if lost:
+        status = "diverged"
+        reason = (f"the robot left the planned motion at t = {t0 + lost['t']:.3f} s: {lost['why']}; "
+                  f"results up to t = {t0 + tau_grid[-1]:.3f} s")
+        log.warning("simulation %s", reason)
 
     X_BT = fk(robot, q_sim)
     X_BT_ref = fk(robot, q_ref)
@@ -557,7 +589,45 @@ def simulate(
     log.info("simulated %.2f s of %s in %.2f s wall: TCP path max %.4f mm", duration, controller, wall,
              1e3 * report.path_max)
     return SimulationResult(**result, controller=controller, gains=gains, mismatch=mismatch,
-                            control_period=dt, wall_time=wall, seams=seams, accuracy=report, robot=robot)
+                            control_period=dt, wall_time=wall, seams=seams, accuracy=report, robot=robot,
+                            status=status, reason=reason)
+
+
+#: Beyond its position range by this much (rad), or faster than this many times its speed limit,
+#: a joint has lost the trajectory: the simulation stops there.
+DIVERGENCE_MARGIN = 0.2
+DIVERGENCE_SPEED_FACTOR = 3.0
+
+
+def _watch_for_divergence(simulator, diagram, plant, robot: Robot) -> dict:
+    """Stop the simulation when a joint runs far out of range or too fast; fills the returned dict."""
+    from pydrake.systems.framework import EventStatus
+
+    lo = np.asarray(robot.q_lower) - DIVERGENCE_MARGIN
+    hi = np.asarray(robot.q_upper) + DIVERGENCE_MARGIN
+    v_max = DIVERGENCE_SPEED_FACTOR * np.asarray(robot.limits.velocity)
+    lost: dict = {}
+    names = robot.joint_names
+
+    def monitor(root_context):
+        x = plant.GetMyContextFromRoot(root_context).get_continuous_state_vector().CopyToVector()
+        q, v = x[:6], x[6:]
+        bad = ~np.isfinite(x[:6]) | ~np.isfinite(v) | (q < lo) | (q > hi) | (np.abs(v) > v_max)
+        if not bad.any():
+            return EventStatus.Succeeded()
+        j = int(np.argmax(bad))
+        lost["t"] = root_context.get_time()
+        if not (lo[j] <= q[j] <= hi[j]):
+            lost["why"] = (f"{names[j]} at {np.degrees(q[j]):.1f}° is more than "
+                           f"{np.degrees(DIVERGENCE_MARGIN):.0f}° outside its range")
+        else:
+            lost["why"] = (f"{names[j]} turns at {np.degrees(v[j]):.0f}°/s, over "
+                           f"{DIVERGENCE_SPEED_FACTOR:g}× its speed limit")
+        lost["why"] += " (an unstable loop? lower the gains or raise the control rate)"
+        return EventStatus.ReachedTermination(diagram, lost["why"])
+
+    simulator.set_monitor(monitor)
+    return lost
 
 
 @dataclass
