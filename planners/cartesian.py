@@ -243,7 +243,7 @@ def line(
             **common,
         )
     if seg.length < 1e-9:
-        seg = LineSegment(X0, make_exact_translation(X0, X1))  # rotation only: s is the angle
+        seg = LineSegment(X0, _with_position_of(X0, X1))  # rotation only: s is the angle
         common["segment"] = seg
 
     solver = _Solver(robot, seg)
@@ -383,7 +383,7 @@ def line(
     return JointPath(ss, qq, X_BT=XX, branch=bb, warnings=tuple(warnings), **common)
 
 
-def make_exact_translation(X0, X1):
+def _with_position_of(X0, X1):
     """X1 with exactly X0's position (a rotation-only move)."""
     X = np.array(X1, dtype=float)
     X[:3, 3] = X0[:3, 3]

@@ -171,9 +171,11 @@ def concatenate(trajectories) -> Trajectory:
     )
 
 
-def _hold(q, t0, duration) -> Trajectory:
+def _hold(q, t0, duration, tau=None) -> Trajectory:
     z = np.zeros((2, 6))
-    return Trajectory([t0, t0 + duration], np.stack([q, q]), z, z)
+    # At rest the torque is the holding torque: the previous piece's last sample (qd = qdd = 0).
+    tau2 = None if tau is None else np.stack([tau, tau])
+    return Trajectory([t0, t0 + duration], np.stack([q, q]), z, z, tau2)
 
 
 def chain_moves(robot, moves, q_start, *, t0: float = 0.0, **timing) -> ChainResult:
@@ -257,7 +259,9 @@ def chain_moves(robot, moves, q_start, *, t0: float = 0.0, **timing) -> ChainRes
             t = res.trajectory.tf
             q = path.q_end.copy()
         if dwell > 0:
-            pieces.append(_hold(q, t, dwell))
+            last = pieces[-1] if pieces else None
+            tau = last.tau[-1] if last is not None and last.tau is not None else None
+            pieces.append(_hold(q, t, dwell, tau))
             t += dwell
     if not pieces:
         pieces.append(Trajectory([t], q[None], np.zeros((1, 6)), np.zeros((1, 6))))

@@ -266,7 +266,7 @@ def _joint_motion(path: JointPath, prof: Profile, t):
 
 
 # -- toppra constraints --------------------------------------------------------
-def _make_constraints(ta, path_q, gridpoints, vlim, alim, vbound_tcp, abc_torque, tau_lim):
+def _make_constraints(gridpoints, vlim, alim, vbound_tcp, abc_torque, tau_lim):
     """toppra constraint objects; velocity caps as x-bounds, torques as canonical linear."""
     import toppra.constraint as tc
 
@@ -722,7 +722,6 @@ def retime(
 
 def _solve(robot, path, grid, vlim, alim, v_cap, w_cap, rp, tau_lim, sd_start, sd_end):
     """One TOPP-RA solve on ``grid``: a Profile, or a TimingResult saying why not."""
-    import toppra as ta
     import toppra.algorithm as algo
 
     q, dq, ddq = path.eval(grid)
@@ -755,7 +754,7 @@ def _solve(robot, path, grid, vlim, alim, v_cap, w_cap, rp, tau_lim, sd_start, s
                 path=path,
             )
         abc = (a, b, c)
-    constraints = _make_constraints(ta, q, grid, vlim, alim, xmax, abc, tau_lim)
+    constraints = _make_constraints(grid, vlim, alim, xmax, abc, tau_lim)
     tpath = _ToppraPath(path).path
     inst = algo.TOPPRA(
         constraints, tpath, gridpoints=grid, solver_wrapper="seidel", parametrizer="ParametrizeConstAccel"

@@ -98,3 +98,15 @@ def test_concatenate_dispatches_exactly():
     np.testing.assert_allclose(c.at(2.0)[0], 2.0)
     with pytest.raises(InputError, match="starts at"):
         concatenate([a, a])
+
+
+def test_chain_with_torques_keeps_them_through_dwell(robot):
+    X0, X1 = _seam_poses(robot)
+    plant = drake6r.build_plant(robot, collision=False)
+    res = chain_moves(
+        robot, [ptp(X0, dwell=0.3), lin(X1, tcp_speed=0.05)], Q_HOME, with_torques=True, plant=plant
+    )
+    assert res.ok
+    tr = res.trajectory
+    assert tr.tau is not None
+    np.testing.assert_allclose(tr.tau, plant.inverse_dynamics(tr.q, tr.qd, tr.qdd), rtol=1e-7, atol=1e-7)

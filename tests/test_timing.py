@@ -280,3 +280,25 @@ def test_thinned_default_grid_keeps_duration(hk6r_module):
     assert thin.report.gridpoints < full.report.gridpoints
     assert thin.report.duration == pytest.approx(full.report.duration, rel=0.005)
     assert check_motion(robot, thin.trajectory, per_interval=10).worst <= SLACK
+
+
+def test_torque_limited_duration_matches_drake_toppra(hk6r_module, hk6r_plant):
+    from pydrake.multibody.optimization import Toppra
+    from pydrake.trajectories import PiecewisePolynomial
+
+    robot = hk6r_module
+    path = _curved_path(robot)
+    grid = np.linspace(0, 1, 301)
+    free = retime(robot, path, gridpoints=grid, with_torques=True, plant=hk6r_plant)
+    scale = 0.7 * float(np.max(np.max(np.abs(free.trajectory.tau), axis=0) / robot.limits.effort))
+    ours = retime(robot, path, gridpoints=grid, torque_limits=True, torque_scale=scale, plant=hk6r_plant)
+    assert ours.ok, ours.reason
+    pp = PiecewisePolynomial.CubicHermite(path.s, path.q.T, path(path.s, 1).T)
+    toppra = Toppra(pp, hk6r_plant.plant, grid)
+    toppra.AddJointVelocityLimit(-robot.limits.velocity, robot.limits.velocity)
+    toppra.AddJointAccelerationLimit(-robot.limits.acceleration, robot.limits.acceleration)
+    tau = scale * robot.limits.effort
+    toppra.AddJointTorqueLimit(-tau, tau)
+    s_traj = toppra.SolvePathParameterization()
+    assert s_traj is not None
+    assert ours.report.duration == pytest.approx(s_traj.end_time() - s_traj.start_time(), rel=0.01)
