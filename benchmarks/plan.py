@@ -95,7 +95,7 @@ def drake_only(robot, plant, X0, X1, q0, n):
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="0.2 m seam, one repetition")
-    ap.add_argument("--repeat", type=int, default=3, help="repetitions of our plan (best is reported)")
+    ap.add_argument("--repeat", type=int, default=5, help="repetitions of our plan (best is reported)")
     args = ap.parse_args(argv)
     length = 0.2 if args.quick else 1.0
     step = 0.001
