@@ -48,8 +48,12 @@ def test_random_seams_follow_the_line_and_limits(robot, rng):
         res = retime(robot, path, tcp_speed=0.05, velocity_scale=0.8)
         assert res.ok, res.reason
         chk = check_motion(
-            robot, res.trajectory, per_interval=10, tcp_speed=0.05,
-            velocity_limits=0.8 * robot.limits.velocity, segment=path.segment,
+            robot,
+            res.trajectory,
+            per_interval=10,
+            tcp_speed=0.05,
+            velocity_limits=0.8 * robot.limits.velocity,
+            segment=path.segment,
         )
         assert chk.worst <= SLACK
         assert chk.position_deviation <= 1e-4 and chk.orientation_deviation <= np.radians(0.1)
