@@ -394,6 +394,7 @@ def simulate(
     settle_time: float = 0.0,
     accuracy: float = 1e-6,
     integrator: str = "runge_kutta3",
+    plant_time_step: float = 0.0,
     q0=None,
 ) -> SimulationResult:
     """Simulate a controller tracking a planned trajectory on the robot's dynamics.
@@ -432,6 +433,12 @@ def simulate(
         Integrator target accuracy (relative).
     integrator : str
         A Drake integration scheme (``runge_kutta3``, ``runge_kutta5``, ``radau3``, …).
+    plant_time_step : float
+        0 (default): a continuous plant, integrated with ``integrator`` in steps
+        that never cross a controller sample.  > 0: a discrete plant (Drake's
+        SAP solver) stepping at this period, s; it samples the held torque at
+        the start of each of its steps, so a step equal to the control period
+        adds one period of delay.
     q0 : array_like, shape (6,), optional
         Initial joint positions (rad); the trajectory's start by default (at
         rest or moving with its start velocity).
@@ -491,7 +498,7 @@ def simulate(
         sim_robot = dataclasses.replace(sim_robot, limits=limits)
 
     builder = DiagramBuilder()
-    sim = build_plant(sim_robot, builder=builder, collision=False)
+    sim = build_plant(sim_robot, builder=builder, collision=False, time_step=float(plant_time_step))
     plant = sim.plant
     # The controller's model: a separate plant of the nominal robot, kept alive with the diagram below.
     ctrl = build_plant(robot, collision=False)
@@ -597,6 +604,7 @@ def simulate(
 #: a joint has lost the trajectory: the simulation stops there.
 DIVERGENCE_MARGIN = 0.2
 DIVERGENCE_SPEED_FACTOR = 3.0
+MONITOR_EVERY = 10  # integrator steps between checks
 
 
 def _watch_for_divergence(simulator, diagram, plant, robot: Robot) -> dict:
@@ -608,13 +616,18 @@ def _watch_for_divergence(simulator, diagram, plant, robot: Robot) -> dict:
     v_max = DIVERGENCE_SPEED_FACTOR * np.asarray(robot.limits.velocity)
     lost: dict = {}
     names = robot.joint_names
+    steps = [0]
 
     def monitor(root_context):
-        x = plant.GetMyContextFromRoot(root_context).get_continuous_state_vector().CopyToVector()
+        # Called after every integrator step: look every few steps only, it costs Python time.
+        steps[0] += 1
+        if steps[0] % MONITOR_EVERY:
+            return None
+        x = plant.GetPositionsAndVelocities(plant.GetMyContextFromRoot(root_context))
         q, v = x[:6], x[6:]
-        bad = ~np.isfinite(x[:6]) | ~np.isfinite(v) | (q < lo) | (q > hi) | (np.abs(v) > v_max)
+        bad = ~np.isfinite(q) | ~np.isfinite(v) | (q < lo) | (q > hi) | (np.abs(v) > v_max)
         if not bad.any():
-            return EventStatus.Succeeded()
+            return None
         j = int(np.argmax(bad))
         lost["t"] = root_context.get_time()
         if not (lo[j] <= q[j] <= hi[j]):

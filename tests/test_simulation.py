@@ -254,3 +254,13 @@ def test_an_unstable_loop_is_reported_not_raised(hk6r_robot):
     assert 0 < res.t.size < 300 and res.q.shape == (res.t.size, 6) and res.tau.shape == (res.t.size, 6)
     assert np.all(np.isfinite(res.q))
     assert simulate(hk6r_robot, swing(duration=1.0, n=251), control_period=0.004).ok
+
+
+def test_discrete_plant_agrees_with_the_continuous_one(hk6r_robot):
+    """Drake's discrete (SAP) plant at a fine step against the continuous plant + Runge–Kutta."""
+    kw = dict(controller="pid", payload_factor=1.2, viscous_friction=5.0)
+    cont = simulate(hk6r_robot, swing(), **kw)
+    disc = simulate(hk6r_robot, swing(), plant_time_step=2e-4, **kw)
+    assert disc.ok and cont.ok
+    assert disc.accuracy.path_max == pytest.approx(cont.accuracy.path_max, rel=0.02)
+    np.testing.assert_allclose(disc.q, cont.q, atol=0.02 * np.abs(cont.q - cont.q_ref).max())
