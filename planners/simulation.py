@@ -592,7 +592,9 @@ def simulate(
     )
     label = (f"{controller.replace('_', ' ')} control at {1 / dt:g} Hz, {mismatch.describe()}"
              + ("" if saturate else ", no saturation"))
-    report = analyse(_Arrays(**result), seams, label=label)
+    # A run stopped early reports on the seams it reached.
+    reached = tuple(sm for sm in seams if sm.t_start <= result["t"][-1] + 1e-9) if lost else seams
+    report = analyse(_Arrays(**result), reached, label=label)
     log.info("simulated %.2f s of %s in %.2f s wall: TCP path max %.4f mm", duration, controller, wall,
              1e3 * report.path_max)
     return SimulationResult(**result, controller=controller, gains=gains, mismatch=mismatch,

@@ -248,8 +248,11 @@ def test_demo_job_seams_are_followed_within_0_05_mm(hk6r_robot):
 def test_an_unstable_loop_is_reported_not_raised(hk6r_robot):
     """Gains 100× too stiff for a 10 ms controller: the loop goes unstable and the simulation says where."""
     g = default_gains(hk6r_robot, "pid", Q_MID)
-    res = simulate(hk6r_robot, swing(), controller="pid", gains=g.scaled(100.0), control_period=0.01)
+    late = Seam(np.zeros(3), np.ones(3), 2.0, 3.0, name="late")
+    res = simulate(hk6r_robot, swing(), controller="pid", gains=g.scaled(100.0), control_period=0.01,
+                   seams=[late])
     assert res.status == "diverged" and not res.ok
+    assert res.accuracy.seams == ()  # never reached
     assert "joint_" in res.reason and "t = " in res.reason
     assert 0 < res.t.size < 300 and res.q.shape == (res.t.size, 6) and res.tau.shape == (res.t.size, 6)
     assert np.all(np.isfinite(res.q))
