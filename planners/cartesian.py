@@ -33,9 +33,9 @@ import logging
 import numpy as np
 
 from drake6r.errors import InputError
+from drake6r.kinematics import tcp_pose
 from drake6r.transforms import check_joints, check_pose, pose_error
 from planners.paths import JointPath, LineSegment, PathFailure
-from planners.tcp import tcp_poses
 
 log = logging.getLogger(__name__)
 
@@ -220,7 +220,7 @@ def line(
             f"line: q_start joint {j + 1} = {np.degrees(q0[j]):.3f}° is outside its range "
             f"[{np.degrees(robot.q_lower[j]):.1f}, {np.degrees(robot.q_upper[j]):.1f}]°"
         )
-    dp, dth = pose_error(tcp_poses(robot, q0), X0)
+    dp, dth = pose_error(tcp_pose(robot, q0), X0)
     if dp > tolerance or dth > angle_tolerance:
         raise InputError(
             f"line: q_start does not put the TCP at X_start: {1000 * dp:.4f} mm and "

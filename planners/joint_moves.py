@@ -10,9 +10,9 @@ from __future__ import annotations
 import numpy as np
 
 from drake6r.errors import InputError
+from drake6r.kinematics import tcp_pose
 from drake6r.transforms import check_joints, check_pose
 from planners.paths import JointPath, PathFailure
-from planners.tcp import tcp_poses
 
 
 def _branch_slot(branch) -> int:
@@ -122,7 +122,7 @@ def joint_move(robot, q_start, q_goal, *, branch=None) -> JointPath:
         )
     if not robot.within_limits(q1):
         j = int(np.argmax((q1 < robot.q_lower) | (q1 > robot.q_upper)))
-        p = tcp_poses(robot, q1)[:3, 3]
+        p = tcp_pose(robot, q1)[:3, 3]
         fail = PathFailure(
             "joint_limit",
             1.0,
@@ -139,7 +139,7 @@ def joint_move(robot, q_start, q_goal, *, branch=None) -> JointPath:
             failure=fail,
         )
     if np.max(np.abs(q1 - q0)) < 1e-12:
-        p = tcp_poses(robot, q0)[:3, 3]
+        p = tcp_pose(robot, q0)[:3, 3]
         fail = PathFailure("zero_length", 0.0, p, None, "the target equals the start configuration")
         return JointPath(
             [0.0], q0[None], status="zero_length", reason="zero-length move: " + fail.describe(), failure=fail

@@ -10,49 +10,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from drake6r.kinematics import flange_pose
+from drake6r.kinematics import tcp_pose
 
 _H = 1e-6  # rad; central-difference step (truncation ~h², rounding ~eps/h)
-
-
-def _dh_flange_soa(dh, q: np.ndarray, X_FT=None) -> np.ndarray:
-    """The DH product ``A_1 … A_6`` with the batch as the last axis (structure of arrays).
-
-    Same maths as :func:`drake6r.kinematics.dh_forward`, written column by
-    column on (3, N) arrays so that numpy works on long contiguous vectors:
-    about 10x faster for large batches (dense trajectory checks).
-    """
-    shape = q.shape[:-1]
-    theta = (q.reshape(-1, 6) + dh.theta_offset).T  # (6, N)
-    n = theta.shape[1]
-    ct, st = np.cos(theta), np.sin(theta)
-    c0 = np.zeros((3, n))
-    c1 = np.zeros((3, n))
-    c2 = np.zeros((3, n))
-    c0[0], c1[1], c2[2] = 1.0, 1.0, 1.0
-    p = np.zeros((3, n))
-    for i in range(6):
-        ca, sa, a, d = np.cos(dh.alpha[i]), np.sin(dh.alpha[i]), dh.a[i], dh.d[i]
-        x = c0 * ct[i] + c1 * st[i]  # new x axis
-        y = c1 * ct[i] - c0 * st[i]  # the rotated y before the twist
-        p = p + d * c2 + a * x
-        c0, c1, c2 = x, ca * y + sa * c2, ca * c2 - sa * y
-    if X_FT is not None:
-        R, t = X_FT[:3, :3], X_FT[:3, 3]
-        p = p + c0 * t[0] + c1 * t[1] + c2 * t[2]
-        c0, c1, c2 = (c0 * R[0, k] + c1 * R[1, k] + c2 * R[2, k] for k in range(3))
-    X = np.empty((4, 4, n))
-    X[:3, 0], X[:3, 1], X[:3, 2], X[:3, 3] = c0, c1, c2, p
-    X[3, :3], X[3, 3] = 0.0, 1.0
-    return np.moveaxis(X, -1, 0).reshape(shape + (4, 4))
-
-
-def tcp_poses(robot, q) -> np.ndarray:
-    """``X_BT`` (…, 4, 4) for q (…, 6), no input checks (fast path)."""
-    q = np.asarray(q, dtype=float)
-    if robot.kinematics == "dh" and q.ndim > 1 and q.size >= 600:
-        return _dh_flange_soa(robot.dh, q, robot.X_FT)
-    return flange_pose(robot, q) @ robot.X_FT
 
 
 def _vee_log_small(R) -> np.ndarray:
@@ -86,9 +46,9 @@ def tcp_twist(robot, q, qdot, *, X_BT=None) -> tuple[np.ndarray, np.ndarray]:
     qdot = np.asarray(qdot, dtype=float)
     scale = np.maximum(np.max(np.abs(qdot), axis=-1, keepdims=True), 1e-300)
     step = _H * qdot / scale
-    Xp = tcp_poses(robot, q + step)
+    Xp = tcp_pose(robot, q + step)
     if X_BT is None:
-        Xm, h = tcp_poses(robot, q - step), 2 * _H
+        Xm, h = tcp_pose(robot, q - step), 2 * _H
     else:
         Xm, h = X_BT, _H
     v = (Xp[..., :3, 3] - Xm[..., :3, 3]) / h

@@ -400,9 +400,9 @@ def _slow_stretches(path, prof, robot, uses, speed, commanded, slow_tol, s_grid,
     ):
         kinds[i] = "ramp"
         i -= 1
-    from planners.tcp import tcp_poses
+    from drake6r.kinematics import tcp_pose
 
-    p = tcp_poses(robot, q_grid)[:, :3, 3]
+    p = tcp_pose(robot, q_grid)[:, :3, 3]
     out = []
     i = 0
     while i < n:
@@ -468,9 +468,9 @@ def _refine(grid: np.ndarray, bad_intervals: np.ndarray) -> np.ndarray:
 
 
 def _location(robot, path, s) -> str:
-    from planners.tcp import tcp_poses
+    from drake6r.kinematics import tcp_pose
 
-    p = tcp_poses(robot, path(s))[:3, 3]
+    p = tcp_pose(robot, path(s))[:3, 3]
     return f"s = {s:.6g}, TCP ({', '.join(f'{1000 * x:.1f}' for x in p)}) mm"
 
 

@@ -14,8 +14,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from drake6r.errors import InputError
+from drake6r.kinematics import tcp_pose
 from planners.paths import LineSegment, so3_exp
-from planners.tcp import tcp_poses, tcp_twist
+from planners.tcp import tcp_twist
 
 
 @dataclass(frozen=True, eq=False)
@@ -152,7 +153,7 @@ def check_motion(
         tau = plant.inverse_dynamics(q, qd, qdd)
         torque = np.max(np.abs(tau), axis=0) / np.asarray(torque_limits, float)
         worst = max(worst, np.max(torque))
-    X_BT = tcp_poses(robot, q)
+    X_BT = tcp_pose(robot, q)
     omega, v = tcp_twist(robot, q, qd, X_BT=X_BT)
     speed = float(np.max(np.linalg.norm(v, axis=-1)))
     wspeed = float(np.max(np.linalg.norm(omega, axis=-1)))

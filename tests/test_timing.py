@@ -263,10 +263,10 @@ def test_bad_options_raise(hk6r_module):
 def test_fast_dh_tcp_poses_match_fk(hk6r_module, rng):
     from conftest import random_configurations
 
-    from planners.tcp import tcp_poses
+    from drake6r.kinematics import tcp_pose
 
     qs = random_configurations(hk6r_module, 1500, rng).reshape(30, 50, 6)
-    np.testing.assert_allclose(tcp_poses(hk6r_module, qs), drake6r.fk(hk6r_module, qs), atol=1e-13)
+    np.testing.assert_allclose(tcp_pose(hk6r_module, qs), drake6r.fk(hk6r_module, qs), atol=1e-13)
 
 
 def test_thinned_default_grid_keeps_duration(hk6r_module):
