@@ -40,6 +40,7 @@ go through a vectorized path, in chunks that stay in cache.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 
@@ -47,7 +48,7 @@ import numpy as np
 
 from drake6r.errors import InputError, ModelError
 from drake6r.robot import Robot
-from drake6r.transforms import ROTATION_TOLERANCE, invert_pose
+from drake6r.transforms import ROTATION_TOLERANCE, check_joints, invert_pose
 
 __all__ = [
     "BRANCHES",
@@ -97,6 +98,7 @@ _PI = math.pi
 # projected onto SO(3) (nearest rotation) before solving and checking.
 _ORTHO_EXACT = 1e-12
 _CHUNK = 4096
+_SING_ARR = np.array(SINGULAR_TOL)
 
 
 @dataclass(frozen=True)
@@ -175,6 +177,13 @@ class IKSolutions:
     rotation_tol: float = 1e-9
 
     labels = BRANCH_LABELS
+
+    @classmethod
+    def _fast(cls, *values) -> IKSolutions:
+        """Construct from the field values in order, skipping the frozen-dataclass setattr cost."""
+        obj = object.__new__(cls)
+        obj.__dict__.update(zip(_FIELD_NAMES, values, strict=True))
+        return obj
 
     # --- shape and indexing --------------------------------------------------
     @property
@@ -283,8 +292,6 @@ class IKSolutions:
         -------
         Nearest
         """
-        from drake6r.transforms import check_joints
-
         if q_ref is None:
             q_ref = self.q_ref
         if q_ref is None:
@@ -331,6 +338,9 @@ class IKSolutions:
                     f"valid={int(self.valid.sum())}, feasible={int(self.feasible.sum())})")
         n_ok = int(self.ok.sum())
         return f"IKSolutions(robot={self.robot.name!r}, shape={self.shape}, ok={n_ok}/{self.status.size})"
+
+
+_FIELD_NAMES = tuple(f.name for f in dataclasses.fields(IKSolutions))
 
 
 # --- turns ------------------------------------------------------------------------
@@ -426,6 +436,10 @@ class _Consts:
         # Joints whose range reaches outside [-π, π): a wrapped value may need a turn.
         self.lo_t = self.lo - LIMIT_TOL
         self.hi_t = self.hi + LIMIT_TOL
+        self.lo_tl = [float(v) for v in self.lo_t]
+        self.hi_tl = [float(v) for v in self.hi_t]
+        self.R_TE_l = self.R_TE.tolist()
+        self.w_l = [float(v) for v in self.w]
         self.wrap_joints = [j for j in range(6)
                             if self.lo[j] < -_PI + LIMIT_TOL or self.hi[j] > _PI - LIMIT_TOL]
 
@@ -448,45 +462,21 @@ def _consts(robot: Robot) -> _Consts:
 
 
 def _check_poses(X) -> np.ndarray:
-    """Validate ``X`` (..., 4, 4); return it as float, rotations projected onto SO(3) if needed."""
+    """Coerce ``X`` to float (..., 4, 4): shape, finiteness and last row (rotations: per chunk)."""
     try:
         X = np.asarray(X, dtype=float)
     except (TypeError, ValueError) as exc:
         raise InputError(f"Expected X as a (..., 4, 4) pose in metres, got {X!r}") from exc
     if X.ndim < 2 or X.shape[-2:] != (4, 4):
         raise InputError(f"Expected X of shape (..., 4, 4), got shape {X.shape}")
-    if not np.all(np.isfinite(X)):
+    if not np.isfinite(X).all():
         bad = np.argwhere(~np.isfinite(X))[0]
         where = tuple(int(i) for i in bad)
         raise InputError(f"Expected a finite pose X, got {X[tuple(bad)]} at index {where}")
     bottom_err = np.abs(X[..., 3, :] - [0.0, 0.0, 0.0, 1.0]).max(axis=-1)
-    R = X[..., :3, :3]
-    x, y, z = R[..., 0], R[..., 1], R[..., 2]  # columns
-    dev = np.maximum.reduce([
-        np.abs(np.sum(x * x, axis=-1) - 1.0),
-        np.abs(np.sum(y * y, axis=-1) - 1.0),
-        np.abs(np.sum(z * z, axis=-1) - 1.0),
-        np.abs(np.sum(x * y, axis=-1)),
-        np.abs(np.sum(x * z, axis=-1)),
-        np.abs(np.sum(y * z, axis=-1)),
-    ])
-    det = np.sum(np.cross(x, y) * z, axis=-1)
-    worst = np.maximum(dev, np.abs(det - 1.0))
     if np.any(bottom_err > ROTATION_TOLERANCE):
         i = np.unravel_index(np.argmax(bottom_err), bottom_err.shape)
         raise InputError(f"Expected the last row of X{_idx(i)} to be [0, 0, 0, 1], got {X[i][3]}")
-    if np.any(worst > ROTATION_TOLERANCE):
-        i = np.unravel_index(np.argmax(worst), worst.shape)
-        raise InputError(
-            f"Expected the rotation block of X{_idx(i)} to be a rotation (|R^T R - I| and "
-            f"|det R - 1| <= {ROTATION_TOLERANCE:g}), got a deviation of {float(worst[i]):.3g}"
-        )
-    sloppy = worst > _ORTHO_EXACT
-    if np.any(sloppy):
-        X = X.copy()
-        U, _, Vt = np.linalg.svd(X[sloppy][:, :3, :3])
-        X[sloppy, :3, :3] = U @ Vt
-        X[..., 3, :] = [0.0, 0.0, 0.0, 1.0]
     return X
 
 
@@ -497,200 +487,285 @@ def _idx(i) -> str:
 # --- the vectorized solver ------------------------------------------------------------
 
 
-def _solve_chunk(c: _Consts, X: np.ndarray, th_ref, pos_tol: float, rot_tol: float):
-    """Solve ``n`` TCP poses X (n, 4, 4); returns q (n, 8, 6), errors, distances, centres."""
-    n = X.shape[0]
-    # End-frame rotation R = R_BT R_TE and wrist centre C = p_T − R w.
-    if c.identity_TE:
-        R = X[:, :3, :3]
-    else:
-        R = X[:, :3, :3] @ c.R_TE
-    R = np.ascontiguousarray(R.reshape(n, 9).T)  # rows r00 r01 r02 r10 ... r22
-    pT = X[:, :3, 3]
-    w0, w1, w2 = c.w
-    Cx = pT[:, 0] - (R[0] * w0 + R[1] * w1 + R[2] * w2)
-    Cy = pT[:, 1] - (R[3] * w0 + R[4] * w1 + R[5] * w2)
-    Cz = pT[:, 2] - (R[6] * w0 + R[7] * w1 + R[8] * w2)
+def _rotation_rows(X: np.ndarray, start: int, shape: tuple):
+    """Rotation entries of poses X (n, 4, 4) as 9 contiguous rows (r00, r01, …, r22), validated.
 
-    # Shoulder: two branches θ1 = atan2(Cy, Cx) − atan2(b, ±n).
+    Rotations off SO(3) by more than ``ROTATION_TOLERANCE`` raise; those off by
+    more than 1e-12 are replaced by the nearest rotation.
+    """
+    r = np.ascontiguousarray(X[:, :3, :3].reshape(-1, 9).T)
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = r
+    dev = np.abs(r00 * r00 + r10 * r10 + r20 * r20 - 1.0)
+    for a, b in (((r01, r11, r21), (r01, r11, r21)), ((r02, r12, r22), (r02, r12, r22))):
+        np.maximum(dev, np.abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] - 1.0), out=dev)
+    for a, b in (((r00, r10, r20), (r01, r11, r21)), ((r00, r10, r20), (r02, r12, r22)),
+                 ((r01, r11, r21), (r02, r12, r22))):
+        np.maximum(dev, np.abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]), out=dev)
+    det = (r10 * r21 - r20 * r11) * r02 + (r20 * r01 - r00 * r21) * r12 + (r00 * r11 - r10 * r01) * r22
+    np.maximum(dev, np.abs(det - 1.0), out=dev)
+    worst = float(dev.max(initial=0.0))
+    if worst > _ORTHO_EXACT:
+        if worst > ROTATION_TOLERANCE:
+            i = int(np.argmax(dev))
+            where = np.unravel_index(start + i, shape) if shape else ()
+            raise InputError(
+                f"Expected the rotation block of X{_idx(where)} to be a rotation (|R^T R - I| and "
+                f"|det R - 1| <= {ROTATION_TOLERANCE:g}), got a deviation of {worst:.3g}"
+            )
+        sloppy = dev > _ORTHO_EXACT
+        U, _, Vt = np.linalg.svd(X[sloppy, :3, :3])
+        r[:, sloppy] = (U @ Vt).reshape(-1, 9).T
+    return r
+
+
+def _wrap(v):
+    """``v`` wrapped to [-π, π) (floor form: ~10x cheaper than np.remainder)."""
+    return v - _TWO_PI * np.floor((v + _PI) * (1.0 / _TWO_PI))
+
+
+def _joint(c: _Consts, j: int, theta):
+    """Joint ``j`` values of arm angles ``theta``: wrapped, turned into the range, snapped.
+
+    Returns ``(q, inband)``: ``inband`` marks values inside the (tolerant) range.
+    """
+    v = theta
+    if c.offsets[j] != 0.0:
+        v = v + c.offsets[j]
+    if c.signs[j] < 0:
+        v = -v
+    v = _wrap(v)
+    lo, hi, lo_t, hi_t = c.lo[j], c.hi[j], c.lo_t[j], c.hi_t[j]
+    if j in c.wrap_joints:
+        below = v < lo_t
+        above = v > hi_t
+        if below.any() or above.any():
+            k = np.where(below, np.ceil((lo_t - v) * (1.0 / _TWO_PI)),
+                         np.where(above, np.floor((hi_t - v) * (1.0 / _TWO_PI)), 0.0))
+            shifted = v + _TWO_PI * k
+            fits = (shifted >= lo_t) & (shifted <= hi_t)
+            v = np.where(fits, shifted, v)
+    inband = (v >= lo_t) & (v <= hi_t)
+    snap = inband & ((v < lo) | (v > hi))
+    if snap.any():
+        v = np.where(snap, np.clip(v, lo, hi), v)
+    return v, inband
+
+
+def _solve_chunk(c: _Consts, X: np.ndarray, th_ref, start: int, shape: tuple, out: dict):
+    """Solve the TCP poses X (n, 4, 4) into the output slices ``out[name]`` (views of the result)."""
+    n = X.shape[0]
+    r = _rotation_rows(X, start, shape)
+    if not c.identity_TE:
+        # End-frame rotation R_BE = R_BT R_TE, entry by entry.
+        a = c.R_TE_l
+        r = np.stack([r[3 * i] * a[0][j] + r[3 * i + 1] * a[1][j] + r[3 * i + 2] * a[2][j]
+                      for i in range(3) for j in range(3)])
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = r
+    w0, w1, w2 = c.w_l
+    Cx = X[:, 0, 3] - (r00 * w0 + r01 * w1 + r02 * w2)
+    Cy = X[:, 1, 3] - (r10 * w0 + r11 * w1 + r12 * w2)
+    Cz = X[:, 2, 3] - (r20 * w0 + r21 * w1 + r22 * w2)
+    a1, b, c2, c3, a2, k = c.a1, c.b, c.c2, c.c3, c.a2, c.k
+
+    # Shoulder: θ1 = atan2(Cy, Cx) − atan2(b, ±n), columns front, back.
     rho2 = Cx * Cx + Cy * Cy
-    n2 = rho2 - c.b * c.b
+    n2 = rho2 - b * b
     nn = np.sqrt(np.maximum(n2, 0.0))
-    # Outside the cylinder of radius |b| around axis 1 (beyond rounding): unreachable.
-    sh_exists = n2 >= -2.0 * abs(c.b) * SHOULDER_TOL
+    sh_exists = n2 >= -2.0 * abs(b) * SHOULDER_TOL
     base = np.arctan2(Cy, Cx)
     free = rho2 < SHOULDER_TOL * SHOULDER_TOL
-    if np.any(free):
+    if free.any():
         base = np.where(free, 0.0 if th_ref is None else th_ref[:, 0], base)
-    t1 = np.empty((n, 4))
-    x = np.empty((n, 4))
-    t1f = base - np.arctan2(c.b, nn)
-    t1b = base - np.arctan2(c.b, -nn)
-    t1[:, 0] = t1f
-    t1[:, 1] = t1f
-    t1[:, 2] = t1b
-    t1[:, 3] = t1b
-    x[:, 0] = nn - c.a1
-    x[:, 1] = x[:, 0]
-    x[:, 2] = -nn - c.a1
-    x[:, 3] = x[:, 2]
+    XS = np.empty((n, 2))
+    XS[:, 0] = nn
+    XS[:, 1] = -nn
+    t1 = base[:, None] - np.arctan2(b, XS)
+    x = XS - a1
     z = (Cz - c.c1)[:, None]
 
-    # Elbow: law of cosines in the arm plane.
-    D = (x * x + z * z - (c.c2 * c.c2 + c.k2)) / (2.0 * c.c2 * c.k)
-    arm_exists = (np.abs(D) <= 1.0 + ELBOW_TOL) & sh_exists[:, None]
+    # Elbow: law of cosines; arm columns (front up, front down, back up, back down).
+    D = (x * x + z * z - (c2 * c2 + c.k2)) * (1.0 / (2.0 * c2 * k))
+    arm_exists2 = (np.abs(D) <= 1.0 + ELBOW_TOL) & sh_exists[:, None]
     np.clip(D, -1.0, 1.0, out=D)
-    sphi = np.sqrt(1.0 - D * D)
-    sphi[:, 1] *= -1.0  # front, elbow down
-    sphi[:, 2] *= -1.0  # back, elbow up
-    phi = np.arctan2(sphi, D)
+    sp = np.sqrt(1.0 - D * D)
+    sphi = np.empty((n, 4))
+    sphi[:, 0] = sp[:, 0]
+    sphi[:, 1] = -sp[:, 0]
+    sphi[:, 2] = -sp[:, 1]
+    sphi[:, 3] = sp[:, 1]
+    D4 = np.repeat(D, 2, axis=1)
+    x4 = np.repeat(x, 2, axis=1)
+    phi = np.arctan2(sphi, D4)
     t3 = phi - c.psi3
-    t2 = np.arctan2(x, z) - np.arctan2(c.k * sphi, c.c2 + c.k * D)
+    # θ2 = atan2(x, z) − atan2(k sin φ, c2 + k cos φ), its sine and cosine by algebra.
+    A = c2 + k * D4
+    B = k * sphi
+    s2 = x4 * x4 + z * z
+    inv = 1.0 / s2
+    cb = (z * A + x4 * B) * inv
+    sb = (x4 * A - z * B) * inv
+    t2 = np.arctan2(sb, cb)
+    # Forearm direction γ = θ2 + θ3 + ψ3 from the centre seen from the elbow; θ23 = γ − ψ3.
+    sg = (x4 - c2 * sb) * (1.0 / k)
+    cg = (z - c2 * cb) * (1.0 / k)
+    cp, spsi = math.cos(c.psi3), math.sin(c.psi3)
+    c23 = cg * cp + sg * spsi
+    s23 = sg * cp - cg * spsi
+    degenerate = ~(s2 > 1e-24)  # wrist centre on axis 2: θ2 free, take the trig path
+    if degenerate.any():
+        t2d = np.arctan2(x4, z) - np.arctan2(B, A)
+        t2 = np.where(degenerate, t2d, t2)
+        c23 = np.where(degenerate, np.cos(t2 + t3), c23)
+        s23 = np.where(degenerate, np.sin(t2 + t3), s23)
 
     # Wrist: R_ce = Ry(−θ23) Rz(−θ1) R, read as Rz(θ4) Ry(θ5) Rz(θ6).
-    c1, s1 = np.cos(t1), np.sin(t1)
-    t23 = t2 + t3
-    c23, s23 = np.cos(t23), np.sin(t23)
-    r = [v[:, None] for v in R]
-    u00 = c1 * r[0] + s1 * r[3]
-    u02 = c1 * r[2] + s1 * r[5]
-    e02 = c23 * u02 - s23 * r[8]
-    e12 = c1 * r[5] - s1 * r[2]
-    e22 = s23 * u02 + c23 * r[8]
-    e00 = c23 * u00 - s23 * r[6]
-    e10 = c1 * r[3] - s1 * r[0]
-    e20 = s23 * u00 + c23 * r[6]
-    h = np.hypot(e02, e12)
+    c1 = np.repeat(np.cos(t1), 2, axis=1)
+    s1 = np.repeat(np.sin(t1), 2, axis=1)
+    u00 = c1 * r00[:, None] + s1 * r10[:, None]
+    u02 = c1 * r02[:, None] + s1 * r12[:, None]
+    e02 = c23 * u02 - s23 * r22[:, None]
+    e12 = c1 * r12[:, None] - s1 * r02[:, None]
+    e22 = s23 * u02 + c23 * r22[:, None]
+    e00 = c23 * u00 - s23 * r20[:, None]
+    e10 = c1 * r10[:, None] - s1 * r00[:, None]
+    e20 = s23 * u00 + c23 * r20[:, None]
+    h = np.sqrt(e02 * e02 + e12 * e12)
     t5 = np.arctan2(h, e22)
     wsing = h < WRIST_TOL
     t4 = np.arctan2(e12, e02)
-    hs = np.where(wsing, 1.0, h)
-    c4 = e02 / hs
-    s4 = e12 / hs
-    if np.any(wsing):
-        ref4 = 0.0 if th_ref is None else np.broadcast_to(th_ref[:, 3:4], wsing.shape)
+    hinv = 1.0 / np.where(wsing, 1.0, h)
+    c4 = e02 * hinv
+    s4 = e12 * hinv
+    if wsing.any():
+        ref4 = 0.0 if th_ref is None else th_ref[:, 3:4]
         t4 = np.where(wsing, ref4, t4)
         c4 = np.where(wsing, np.cos(t4), c4)
         s4 = np.where(wsing, np.sin(t4), s4)
-    a = c4 * e00 + s4 * e10
+    aa = c4 * e00 + s4 * e10
     m10 = c4 * e10 - s4 * e00
-    t6 = np.arctan2(m10, e22 * a - h * e20)
+    t6 = np.arctan2(m10, e22 * aa - h * e20)
     # Flip: (θ4 + π, −θ5, θ6 + π); at the singularity keep θ4 and re-solve θ6.
-    fs = np.where(wsing, 1.0, -1.0)
-    t4f = np.where(wsing, t4, t4 + _PI)
-    t6f = np.arctan2(fs * m10, fs * e22 * a + h * e20)
+    if wsing.any():
+        fs = np.where(wsing, 1.0, -1.0)
+        t4f = np.where(wsing, t4, t4 + _PI)
+        t6f = np.arctan2(fs * m10, fs * e22 * aa + h * e20)
+    else:
+        t4f = t4 + _PI
+        t6f = np.arctan2(-m10, h * e20 - e22 * aa)
 
-    theta = np.empty((n, 8, 6))
-    for wr, (a4, a5, a6) in enumerate(((t4, t5, t6), (t4f, -t5, t6f))):
-        sl = slice(4 * wr, 4 * wr + 4)
-        theta[:, sl, 0] = t1
-        theta[:, sl, 1] = t2
-        theta[:, sl, 2] = t3
-        theta[:, sl, 3] = a4
-        theta[:, sl, 4] = a5
-        theta[:, sl, 5] = a6
+    # Joint values.
+    q1, in1 = _joint(c, 0, t1)                 # (n, 2)
+    q2, in2 = _joint(c, 1, t2)                 # (n, 4)
+    q3, in3 = _joint(c, 2, t3)
+    q4, in4 = _joint(c, 3, np.concatenate([t4, t4f], axis=1))   # (n, 8)
+    q5, in5 = _joint(c, 4, np.concatenate([t5, -t5], axis=1))
+    q6, in6 = _joint(c, 5, np.concatenate([t6, t6f], axis=1))
+    in_arm = np.repeat(in1, 2, axis=1) & in2 & in3
+    within = np.concatenate([in_arm, in_arm], axis=1) & in4 & in5 & in6
+    arm_exists = np.repeat(arm_exists2, 2, axis=1)
     exists = np.concatenate([arm_exists, arm_exists], axis=1)
-    theta[~exists] = np.nan
 
-    q = (theta + c.offsets) * c.signs
-    _wrap_into_limits(q, c.robot, c.wrap_joints)
-    with np.errstate(invalid="ignore"):
-        within = np.all((q >= c.lo_t) & (q <= c.hi_t), axis=-1)
-    if np.any(within):
-        # Values a rounding error outside a limit are the limit itself.
-        q[within] = np.clip(q[within], c.lo, c.hi)
-
-    dist = np.empty((n, 8, 3))
-    dist[:, :, 0] = np.tile(nn[:, None], (1, 8))
-    ephi = np.minimum(np.abs(phi), _PI - np.abs(phi))
-    dist[:, :4, 1] = ephi
-    dist[:, 4:, 1] = ephi
-    ew = np.minimum(t5, _PI - t5)
-    dist[:, :4, 2] = ew
-    dist[:, 4:, 2] = ew
-    dist[~exists] = np.nan
-
-    pos_err, rot_err = _fk_residual(c, q, R, Cx, Cy, Cz)
-    centre = np.stack([Cx, Cy, Cz], axis=-1)
-    return q, within, pos_err, rot_err, dist, centre
-
-
-def _fk_residual(c: _Consts, q, R, Cx, Cy, Cz):
-    """FK of every returned ``q`` (n, 8, 6) against the target: TCP position and rotation error.
-
-    The arm (θ1..θ3) of slot ``i`` and ``i + 4`` is the same, so its part of
-    the forward map is evaluated once; errors are measured in the arm frame
-    (a rotation of the base-frame errors, same norms).
-    """
-    th = q * c.signs - c.offsets  # the FK's own angles, from the returned values
-    t1 = th[:, :4, 0]
-    t2 = th[:, :4, 1]
-    t23 = t2 + th[:, :4, 2]
-    c1, s1 = np.cos(t1), np.sin(t1)
-    cb, sb = np.cos(t2), np.sin(t2)
-    c23, s23 = np.cos(t23), np.sin(t23)
-    cx1 = c.c2 * sb + c.c3 * s23 + c.a2 * c23 + c.a1
-    cz1 = c.c2 * cb + c.c3 * c23 - c.a2 * s23 + c.c1
-    # Centre error in the base frame, then in the arm frame R_0c = Rz(θ1) Ry(θ23).
-    dx = cx1 * c1 - c.b * s1 - Cx[:, None]
-    dy = cx1 * s1 + c.b * c1 - Cy[:, None]
-    dz = cz1 - Cz[:, None]
-    u = c1 * dx + s1 * dy
-    ec0 = c23 * u - s23 * dz
-    ec1 = c1 * dy - s1 * dx
-    ec2 = s23 * u + c23 * dz
-    # T = R_0cᵀ R, all nine entries.
+    # FK of the returned values: the arm once per arm branch, the wrist per slot.
+    f1 = q1 * c.signs[0] - c.offsets[0]
+    fc1 = np.repeat(np.cos(f1), 2, axis=1)
+    fs1 = np.repeat(np.sin(f1), 2, axis=1)
+    f2 = q2 * c.signs[1] - c.offsets[1]
+    f23 = f2 + (q3 * c.signs[2] - c.offsets[2])
+    fcb, fsb = np.cos(f2), np.sin(f2)
+    fc23, fs23 = np.cos(f23), np.sin(f23)
+    cx1 = c2 * fsb + c3 * fs23 + a2 * fc23 + a1
+    dx = cx1 * fc1 - b * fs1 - Cx[:, None]
+    dy = cx1 * fs1 + b * fc1 - Cy[:, None]
+    dz = c2 * fcb + c3 * fc23 - a2 * fs23 + (c.c1 - Cz)[:, None]
+    uu = fc1 * dx + fs1 * dy
+    ex0 = (fc23 * uu - fs23 * dz)[:, None, :]
+    ey0 = (fc1 * dy - fs1 * dx)[:, None, :]
+    ez0 = (fs23 * uu + fc23 * dz)[:, None, :]
     T = []
-    for j in range(3):
-        r0, r1, r2 = R[j][:, None], R[3 + j][:, None], R[6 + j][:, None]
-        uj = c1 * r0 + s1 * r1
-        T.append((c23 * uj - s23 * r2, c1 * r1 - s1 * r0, s23 * uj + c23 * r2))
-    # T[j][i] is entry (i, j).
-    t4, t5, t6 = th[:, :, 3], th[:, :, 4], th[:, :, 5]
-    c4, s4 = np.cos(t4), np.sin(t4)
-    c5, s5 = np.cos(t5), np.sin(t5)
-    c6, s6 = np.cos(t6), np.sin(t6)
-    c4c5 = c4 * c5
-    s4c5 = s4 * c5
+    for j in range(3):  # T = R_0cᵀ R by columns
+        R0, R1, R2 = r[j][:, None], r[3 + j][:, None], r[6 + j][:, None]
+        uj = fc1 * R0 + fs1 * R1
+        T.append(((fc23 * uj - fs23 * R2)[:, None, :], (fc1 * R1 - fs1 * R0)[:, None, :],
+                  (fs23 * uj + fc23 * R2)[:, None, :]))
+    f4 = q4 * c.signs[3] - c.offsets[3]
+    f5 = q5 * c.signs[4] - c.offsets[4]
+    f6 = q6 * c.signs[5] - c.offsets[5]
+    C4, S4, C5, S5, C6, S6 = (g.reshape(n, 2, 4) for g in (np.cos(f4), np.sin(f4), np.cos(f5), np.sin(f5),
+                                                          np.cos(f6), np.sin(f6)))
+    C4C5, S4C5 = C4 * C5, S4 * C5
     E = (
-        (c4c5 * c6 - s4 * s6, s4c5 * c6 + c4 * s6, -s5 * c6),   # column 0
-        (-c4c5 * s6 - s4 * c6, c4 * c6 - s4c5 * s6, s5 * s6),   # column 1
-        (c4 * s5, s4 * s5, c5),                                 # column 2
+        (C4C5 * C6 - S4 * S6, S4C5 * C6 + C4 * S6, -S5 * C6),   # column 0
+        (-C4C5 * S6 - S4 * C6, C4 * C6 - S4C5 * S6, S5 * S6),   # column 1
+        (C4 * S5, S4 * S5, C5),                                 # column 2
     )
-    w = c.w
-    rot2 = np.zeros(q.shape[:2])
-    err = [np.tile(ec, (1, 2)) for ec in (ec0, ec1, ec2)]
-    for j in range(3):
-        for i in range(3):
-            d = E[j][i] - np.tile(T[j][i], (1, 2))
-            rot2 += d * d
-            err[i] += d * w[j]
-    pos_err = np.sqrt(err[0] ** 2 + err[1] ** 2 + err[2] ** 2)
-    rot_err = np.sqrt(0.5 * rot2)
-    return pos_err, rot_err
+    ex, ey, ez = ex0, ey0, ez0
+    rot2 = 0.0
+    for j, wj in enumerate((w0, w1, w2)):
+        d0 = E[j][0] - T[j][0]
+        d1 = E[j][1] - T[j][1]
+        d2 = E[j][2] - T[j][2]
+        rot2 = rot2 + (d0 * d0 + d1 * d1 + d2 * d2)
+        if wj != 0.0:
+            ex = ex + d0 * wj
+            ey = ey + d1 * wj
+            ez = ez + d2 * wj
+    # (With w = 0 the position error is the arm's alone, the same for both wrists.)
+    pos_err = np.broadcast_to(np.sqrt(ex * ex + ey * ey + ez * ez), (n, 2, 4)).reshape(n, 8)
+    rot_err = np.sqrt(0.5 * rot2).reshape(n, 8)
+
+    # Write out; branches that do not exist become NaN.
+    qo = out["q"]
+    qo[:, :, 0] = np.tile(np.repeat(q1, 2, axis=1), 2)
+    qo[:, :, 1] = np.tile(q2, 2)
+    qo[:, :, 2] = np.tile(q3, 2)
+    qo[:, :, 3] = q4
+    qo[:, :, 4] = q5
+    qo[:, :, 5] = q6
+    d = out["dist"]
+    d[:, :, 0] = nn[:, None]
+    ephi = np.abs(phi)
+    ephi = np.minimum(ephi, _PI - ephi)
+    d[:, :4, 1] = ephi
+    d[:, 4:, 1] = ephi
+    ew = np.minimum(t5, _PI - t5)
+    d[:, :4, 2] = ew
+    d[:, 4:, 2] = ew
+    out["pos_err"][:] = pos_err
+    out["rot_err"][:] = rot_err
+    out["within"][:] = within & exists
+    if not exists.all():
+        gone = ~exists
+        qo[gone] = np.nan
+        d[gone] = np.nan
+        out["pos_err"][gone] = np.nan
+        out["rot_err"][gone] = np.nan
+    ce = out["centre"]
+    ce[:, 0] = Cx
+    ce[:, 1] = Cy
+    ce[:, 2] = Cz
 
 
 def _assemble(c: _Consts, q, within, pos_err, rot_err, dist, centre, q_ref, shape, pos_tol, rot_tol):
     with np.errstate(invalid="ignore"):
         valid = (pos_err <= pos_tol) & (rot_err <= rot_tol)
-        singular = dist <= np.asarray(SINGULAR_TOL)
+        singular = dist <= _SING_ARR
     feasible = valid & within
     status = np.where(valid.any(axis=-1), STATUS_OUTSIDE_LIMITS, STATUS_OUT_OF_REACH)
     status = np.where(feasible.any(axis=-1), STATUS_OK, status).astype(np.int8)
-    return IKSolutions(
-        q=q.reshape(shape + (8, 6)),
-        valid=valid.reshape(shape + (8,)),
-        within_limits=within.reshape(shape + (8,)),
-        singular=singular.reshape(shape + (8, 3)),
-        singularity_distance=dist.reshape(shape + (8, 3)),
-        position_error=pos_err.reshape(shape + (8,)),
-        rotation_error=rot_err.reshape(shape + (8,)),
-        status=status.reshape(shape),
-        wrist_centre=centre.reshape(shape + (3,)),
-        q_ref=q_ref,
-        robot=c.robot,
-        position_tol=pos_tol,
-        rotation_tol=rot_tol,
+    return IKSolutions._fast(
+        q.reshape(shape + (8, 6)),
+        valid.reshape(shape + (8,)),
+        within.reshape(shape + (8,)),
+        singular.reshape(shape + (8, 3)),
+        dist.reshape(shape + (8, 3)),
+        pos_err.reshape(shape + (8,)),
+        rot_err.reshape(shape + (8,)),
+        status.reshape(shape),
+        centre.reshape(shape + (3,)),
+        q_ref,
+        c.robot,
+        pos_tol,
+        rot_tol,
     )
 
 
@@ -701,18 +776,263 @@ def _ik_batch(c: _Consts, X: np.ndarray, q_ref, pos_tol, rot_tol) -> IKSolutions
     th_ref = None
     if q_ref is not None:
         th_ref = np.broadcast_to(q_ref * c.signs - c.offsets, shape + (6,)).reshape(n, 6)
-    q = np.empty((n, 8, 6))
-    within = np.empty((n, 8), dtype=bool)
-    pos_err = np.empty((n, 8))
-    rot_err = np.empty((n, 8))
-    dist = np.empty((n, 8, 3))
-    centre = np.empty((n, 3))
+    res = {
+        "q": np.empty((n, 8, 6)),
+        "within": np.empty((n, 8), dtype=bool),
+        "pos_err": np.empty((n, 8)),
+        "rot_err": np.empty((n, 8)),
+        "dist": np.empty((n, 8, 3)),
+        "centre": np.empty((n, 3)),
+    }
     with np.errstate(invalid="ignore", divide="ignore"):
         for s in range(0, n, _CHUNK):
             e = min(s + _CHUNK, n)
-            out = _solve_chunk(c, Xf[s:e], None if th_ref is None else th_ref[s:e], pos_tol, rot_tol)
-            q[s:e], within[s:e], pos_err[s:e], rot_err[s:e], dist[s:e], centre[s:e] = out
-    return _assemble(c, q, within, pos_err, rot_err, dist, centre, q_ref, shape, pos_tol, rot_tol)
+            _solve_chunk(c, Xf[s:e], None if th_ref is None else th_ref[s:e], s, shape,
+                         {k: v[s:e] for k, v in res.items()})
+    return _assemble(c, res["q"], res["within"], res["pos_err"], res["rot_err"], res["dist"], res["centre"],
+                     q_ref, shape, pos_tol, rot_tol)
+
+
+# --- the scalar solver (one pose) ---------------------------------------------------------
+
+_NAN = math.nan
+_SING_SH, _SING_EL, _SING_WR = SINGULAR_TOL
+
+
+def _fit(v: float, j: int, c: _Consts):
+    """A wrapped joint value outside the tolerant range: shift it by turns if that fits.
+
+    Returns ``(value, ok)``; an ``ok`` value is snapped onto the exact range.
+    """
+    lo, hi = c.lo_tl[j], c.hi_tl[j]
+    if j in c.wrap_joints:
+        if v < lo:
+            vv = v + _TWO_PI * math.ceil((lo - v) / _TWO_PI)
+        else:
+            vv = v + _TWO_PI * math.floor((hi - v) / _TWO_PI)
+        if lo <= vv <= hi:
+            lo_l, hi_l = c.lo_l[j], c.hi_l[j]
+            return (lo_l if vv < lo_l else hi_l if vv > hi_l else vv), True
+    return v, False
+
+
+def _ik_single(c: _Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float):
+    """One pose (4, 4) in plain floats: the formulas of the vectorized path, step by step.
+
+    Returns None when the pose needs the general path (non-finite entries,
+    a rotation to project or to reject), which raises or repairs.
+    """
+    (r00, r01, r02, px), (r10, r11, r12, py), (r20, r21, r22, pz), (l0, l1, l2, l3) = X.tolist()
+    if not math.isfinite(r00 + r01 + r02 + px + r10 + r11 + r12 + py + r20 + r21 + r22 + pz):
+        return None
+    if l0 != 0.0 or l1 != 0.0 or l2 != 0.0 or l3 != 1.0:
+        return None
+    dev = max(
+        abs(r00 * r00 + r10 * r10 + r20 * r20 - 1.0), abs(r01 * r01 + r11 * r11 + r21 * r21 - 1.0),
+        abs(r02 * r02 + r12 * r12 + r22 * r22 - 1.0), abs(r00 * r01 + r10 * r11 + r20 * r21),
+        abs(r00 * r02 + r10 * r12 + r20 * r22), abs(r01 * r02 + r11 * r12 + r21 * r22),
+        abs((r10 * r21 - r20 * r11) * r02 + (r20 * r01 - r00 * r21) * r12
+            + (r00 * r11 - r10 * r01) * r22 - 1.0),
+    )
+    if dev > _ORTHO_EXACT:
+        return None
+    if not c.identity_TE:
+        (a00, a01, a02), (a10, a11, a12), (a20, a21, a22) = c.R_TE_l
+        r00, r01, r02, r10, r11, r12, r20, r21, r22 = (
+            r00 * a00 + r01 * a10 + r02 * a20, r00 * a01 + r01 * a11 + r02 * a21,
+            r00 * a02 + r01 * a12 + r02 * a22,
+            r10 * a00 + r11 * a10 + r12 * a20, r10 * a01 + r11 * a11 + r12 * a21,
+            r10 * a02 + r11 * a12 + r12 * a22,
+            r20 * a00 + r21 * a10 + r22 * a20, r20 * a01 + r21 * a11 + r22 * a21,
+            r20 * a02 + r21 * a12 + r22 * a22,
+        )
+    w0, w1, w2 = c.w_l
+    Cx = px - (r00 * w0 + r01 * w1 + r02 * w2)
+    Cy = py - (r10 * w0 + r11 * w1 + r12 * w2)
+    Cz = pz - (r20 * w0 + r21 * w1 + r22 * w2)
+
+    a1, b, c1p, c2, c3, a2 = c.a1, c.b, c.c1, c.c2, c.c3, c.a2
+    k, psi3 = c.k, c.psi3
+    o0, o1, o2, o3, o4, o5 = c.off
+    g0, g1, g2, g3, g4, g5 = c.sgn
+    L0, L1, L2, L3, L4, L5 = c.lo_tl
+    H0, H1, H2, H3, H4, H5 = c.hi_tl
+    l0, l1, l2, l3, l4, l5 = c.lo_l
+    h0, h1, h2, h3, h4, h5 = c.hi_l
+    atan2, cos, sin, sqrt = math.atan2, math.cos, math.sin, math.sqrt
+    PI, TWO_PI = _PI, _TWO_PI
+
+    rho2 = Cx * Cx + Cy * Cy
+    n2 = rho2 - b * b
+    nn = sqrt(n2) if n2 > 0.0 else 0.0
+    sh_exists = n2 >= -2.0 * abs(b) * SHOULDER_TOL
+    if rho2 < SHOULDER_TOL * SHOULDER_TOL:
+        base = 0.0 if q_ref is None else g0 * float(q_ref[0]) - o0
+    else:
+        base = atan2(Cy, Cx)
+    z = Cz - c1p
+    denom = 2.0 * c2 * k
+    cck = c2 * c2 + c.k2
+
+    qs = [_NAN] * 48
+    err = [_NAN] * 16  # position errors of slots 0..7, then rotation errors
+    dist = [_NAN] * 24
+    within = [False] * 8
+    valid = [False] * 8
+    for sh in (0, 1):
+        xs = nn if sh == 0 else -nn
+        t1 = base - atan2(b, xs)
+        x = xs - a1
+        D = (x * x + z * z - cck) / denom
+        if not sh_exists or abs(D) > 1.0 + ELBOW_TOL:
+            continue
+        D = 1.0 if D > 1.0 else -1.0 if D < -1.0 else D
+        sp = sqrt(1.0 - D * D)
+        ct1, st1 = cos(t1), sin(t1)
+        axz = atan2(x, z)
+        # Arm rotation applied to the target: rows of Rz(−θ1) R (the third is R's own).
+        u00, u02 = ct1 * r00 + st1 * r10, ct1 * r02 + st1 * r12
+        e10, e12 = ct1 * r10 - st1 * r00, ct1 * r12 - st1 * r02
+        # Joint 1 value and its FK trig, shared by both elbows and wrists.
+        v = ((t1 + o0) * g0 + PI) % TWO_PI - PI
+        ok1 = L0 <= v <= H0
+        if ok1:
+            v = l0 if v < l0 else h0 if v > h0 else v
+        else:
+            v, ok1 = _fit(v, 0, c)
+        q1 = v
+        f1 = g0 * q1 - o0
+        fc1, fs1 = cos(f1), sin(f1)
+        for el in (0, 1):
+            sphi = sp if sh == el else -sp
+            phi = atan2(sphi, D)
+            t3 = phi - psi3
+            t2 = axz - atan2(k * sphi, c2 + k * D)
+            t23 = t2 + t3
+            c23, s23 = cos(t23), sin(t23)
+            e02 = c23 * u02 - s23 * r22
+            e22 = s23 * u02 + c23 * r22
+            e00 = c23 * u00 - s23 * r20
+            e20 = s23 * u00 + c23 * r20
+            h = sqrt(e02 * e02 + e12 * e12)
+            t5 = atan2(h, e22)
+            if h < WRIST_TOL:
+                t4 = 0.0 if q_ref is None else g3 * float(q_ref[3]) - o3
+                cw4, sw4 = cos(t4), sin(t4)
+                t4f, fs = t4, 1.0
+            else:
+                t4 = atan2(e12, e02)
+                cw4, sw4 = e02 / h, e12 / h
+                t4f, fs = t4 + PI, -1.0
+            aa = cw4 * e00 + sw4 * e10
+            m10 = cw4 * e10 - sw4 * e00
+            t6 = atan2(m10, e22 * aa - h * e20)
+            t6f = atan2(fs * m10, fs * e22 * aa + h * e20)
+            aphi = abs(phi)
+            ephi = aphi if aphi < PI - aphi else PI - aphi
+            ew = t5 if t5 < PI - t5 else PI - t5
+
+            # Joint values 2, 3 and the arm's FK (shared by both wrist slots).
+            v = ((t2 + o1) * g1 + PI) % TWO_PI - PI
+            ok = L1 <= v <= H1
+            if ok:
+                v = l1 if v < l1 else h1 if v > h1 else v
+            else:
+                v, ok = _fit(v, 1, c)
+            q2, ok_arm = v, ok1 and ok
+            v = ((t3 + o2) * g2 + PI) % TWO_PI - PI
+            ok = L2 <= v <= H2
+            if ok:
+                v = l2 if v < l2 else h2 if v > h2 else v
+            else:
+                v, ok = _fit(v, 2, c)
+            q3, ok_arm = v, ok_arm and ok
+            f2 = g1 * q2 - o1
+            g23 = f2 + (g2 * q3 - o2)
+            fcb, fsb = cos(f2), sin(f2)
+            fc23, fs23 = cos(g23), sin(g23)
+            cx1 = c2 * fsb + c3 * fs23 + a2 * fc23 + a1
+            dx = cx1 * fc1 - b * fs1 - Cx
+            dy = cx1 * fs1 + b * fc1 - Cy
+            dz = c2 * fcb + c3 * fc23 - a2 * fs23 + c1p - Cz
+            uu = fc1 * dx + fs1 * dy
+            ex0 = fc23 * uu - fs23 * dz
+            ey0 = fc1 * dy - fs1 * dx
+            ez0 = fs23 * uu + fc23 * dz
+            # T = R_0cᵀ R of the returned arm angles.
+            uj = fc1 * r00 + fs1 * r10
+            T00, T10, T20 = fc23 * uj - fs23 * r20, fc1 * r10 - fs1 * r00, fs23 * uj + fc23 * r20
+            uj = fc1 * r01 + fs1 * r11
+            T01, T11, T21 = fc23 * uj - fs23 * r21, fc1 * r11 - fs1 * r01, fs23 * uj + fc23 * r21
+            uj = fc1 * r02 + fs1 * r12
+            T02, T12, T22 = fc23 * uj - fs23 * r22, fc1 * r12 - fs1 * r02, fs23 * uj + fc23 * r22
+
+            arm = 2 * sh + el
+            for slot, a4, a5, a6 in ((arm, t4, t5, t6), (arm + 4, t4f, -t5, t6f)):
+                v = ((a4 + o3) * g3 + PI) % TWO_PI - PI
+                ok = L3 <= v <= H3
+                if ok:
+                    v = l3 if v < l3 else h3 if v > h3 else v
+                else:
+                    v, ok = _fit(v, 3, c)
+                q4, ok_all = v, ok_arm and ok
+                v = ((a5 + o4) * g4 + PI) % TWO_PI - PI
+                ok = L4 <= v <= H4
+                if ok:
+                    v = l4 if v < l4 else h4 if v > h4 else v
+                else:
+                    v, ok = _fit(v, 4, c)
+                q5, ok_all = v, ok_all and ok
+                v = ((a6 + o5) * g5 + PI) % TWO_PI - PI
+                ok = L5 <= v <= H5
+                if ok:
+                    v = l5 if v < l5 else h5 if v > h5 else v
+                else:
+                    v, ok = _fit(v, 5, c)
+                q6, ok_all = v, ok_all and ok
+                i6 = 6 * slot
+                qs[i6:i6 + 6] = q1, q2, q3, q4, q5, q6
+                i3 = 3 * slot
+                dist[i3:i3 + 3] = nn, ephi, ew
+                within[slot] = ok_all
+                # FK of the wrist of the returned values, against T.
+                f4, f5, f6 = g3 * q4 - o3, g4 * q5 - o4, g5 * q6 - o5
+                c4_, s4_, c5_, s5_, c6_, s6_ = cos(f4), sin(f4), cos(f5), sin(f5), cos(f6), sin(f6)
+                c4c5, s4c5 = c4_ * c5_, s4_ * c5_
+                d00 = c4c5 * c6_ - s4_ * s6_ - T00
+                d10 = s4c5 * c6_ + c4_ * s6_ - T10
+                d20 = -s5_ * c6_ - T20
+                d01 = -c4c5 * s6_ - s4_ * c6_ - T01
+                d11 = c4_ * c6_ - s4c5 * s6_ - T11
+                d21 = s5_ * s6_ - T21
+                d02 = c4_ * s5_ - T02
+                d12 = s4_ * s5_ - T12
+                d22 = c5_ - T22
+                ex = ex0 + d00 * w0 + d01 * w1 + d02 * w2
+                ey = ey0 + d10 * w0 + d11 * w1 + d12 * w2
+                ez = ez0 + d20 * w0 + d21 * w1 + d22 * w2
+                perr = sqrt(ex * ex + ey * ey + ez * ez)
+                rerr = sqrt(0.5 * (d00 * d00 + d10 * d10 + d20 * d20 + d01 * d01 + d11 * d11 + d21 * d21
+                                   + d02 * d02 + d12 * d12 + d22 * d22))
+                err[slot] = perr
+                err[slot + 8] = rerr
+                valid[slot] = perr <= pos_tol and rerr <= rot_tol
+
+    status = STATUS_OUT_OF_REACH
+    for s in range(8):
+        if valid[s]:
+            if within[s]:
+                status = STATUS_OK
+                break
+            status = STATUS_OUTSIDE_LIMITS
+    floats = np.array(qs + err + dist + [Cx, Cy, Cz])
+    dist_a = floats[64:88].reshape(8, 3)
+    with np.errstate(invalid="ignore"):
+        singular = dist_a <= _SING_ARR
+    return IKSolutions._fast(
+        floats[:48].reshape(8, 6), np.array(valid), np.array(within), singular, dist_a, floats[48:56],
+        floats[56:64], np.array(status, dtype=np.int8), floats[88:], q_ref, c.robot, pos_tol, rot_tol,
+    )
 
 
 # --- reasons ----------------------------------------------------------------------------
@@ -790,9 +1110,12 @@ def ik(robot: Robot, X, q_ref=None, *, position_tol: float = 1e-9, rotation_tol:
     """
     c = _consts(robot)
     if q_ref is not None:
-        from drake6r.transforms import check_joints
-
         q_ref = check_joints(q_ref, name="q_ref")
+    if type(X) is np.ndarray and X.shape == (4, 4) and X.dtype == np.float64 and (
+            q_ref is None or q_ref.shape == (6,)):
+        out = _ik_single(c, X, q_ref, position_tol, rotation_tol)
+        if out is not None:
+            return out
     X = _check_poses(X)
     if q_ref is not None:
         try:
