@@ -99,6 +99,9 @@ _PI = math.pi
 _ORTHO_EXACT = 1e-12
 _CHUNK = 4096
 _SING_ARR = np.array(SINGULAR_TOL)
+# Shoulder row (0 front, 1 back) of each arm branch, and of each slot.
+_ARM_SHOULDER = np.array([0, 0, 1, 1])
+_SLOT_SHOULDER = np.array([0, 0, 1, 1, 0, 0, 1, 1])
 
 
 @dataclass(frozen=True)
@@ -552,7 +555,11 @@ def _joint(c: _Consts, j: int, theta):
 
 
 def _solve_chunk(c: _Consts, X: np.ndarray, th_ref, start: int, shape: tuple, out: dict):
-    """Solve the TCP poses X (n, 4, 4) into the output slices ``out[name]`` (views of the result)."""
+    """Solve the TCP poses X (n, 4, 4) into the output slices ``out[name]`` (views of the result).
+
+    Arrays are branch-major, (branches, n), so that per-pose values broadcast
+    along the long, contiguous axis.
+    """
     n = X.shape[0]
     r = _rotation_rows(X, start, shape)
     if not c.identity_TE:
@@ -567,7 +574,7 @@ def _solve_chunk(c: _Consts, X: np.ndarray, th_ref, start: int, shape: tuple, ou
     Cz = X[:, 2, 3] - (r20 * w0 + r21 * w1 + r22 * w2)
     a1, b, c2, c3, a2, k = c.a1, c.b, c.c2, c.c3, c.a2, c.k
 
-    # Shoulder: θ1 = atan2(Cy, Cx) − atan2(b, ±n), columns front, back.
+    # Shoulder: θ1 = atan2(Cy, Cx) − atan2(b, ±n), rows front, back.
     rho2 = Cx * Cx + Cy * Cy
     n2 = rho2 - b * b
     nn = np.sqrt(np.maximum(n2, 0.0))
@@ -576,25 +583,19 @@ def _solve_chunk(c: _Consts, X: np.ndarray, th_ref, start: int, shape: tuple, ou
     free = rho2 < SHOULDER_TOL * SHOULDER_TOL
     if free.any():
         base = np.where(free, 0.0 if th_ref is None else th_ref[:, 0], base)
-    XS = np.empty((n, 2))
-    XS[:, 0] = nn
-    XS[:, 1] = -nn
-    t1 = base[:, None] - np.arctan2(b, XS)
+    XS = np.stack([nn, -nn])
+    t1 = base - np.arctan2(b, XS)
     x = XS - a1
-    z = (Cz - c.c1)[:, None]
+    z = Cz - c.c1
 
-    # Elbow: law of cosines; arm columns (front up, front down, back up, back down).
+    # Elbow: law of cosines; arm rows (front up, front down, back up, back down).
     D = (x * x + z * z - (c2 * c2 + c.k2)) * (1.0 / (2.0 * c2 * k))
-    arm_exists2 = (np.abs(D) <= 1.0 + ELBOW_TOL) & sh_exists[:, None]
+    arm_exists2 = (np.abs(D) <= 1.0 + ELBOW_TOL) & sh_exists
     np.clip(D, -1.0, 1.0, out=D)
     sp = np.sqrt(1.0 - D * D)
-    sphi = np.empty((n, 4))
-    sphi[:, 0] = sp[:, 0]
-    sphi[:, 1] = -sp[:, 0]
-    sphi[:, 2] = -sp[:, 1]
-    sphi[:, 3] = sp[:, 1]
-    D4 = np.repeat(D, 2, axis=1)
-    x4 = np.repeat(x, 2, axis=1)
+    sphi = np.stack([sp[0], -sp[0], -sp[1], sp[1]])
+    D4 = D[_ARM_SHOULDER]
+    x4 = x[_ARM_SHOULDER]
     phi = np.arctan2(sphi, D4)
     t3 = phi - c.psi3
     # θ2 = atan2(x, z) − atan2(k sin φ, c2 + k cos φ), its sine and cosine by algebra.
@@ -619,124 +620,144 @@ def _solve_chunk(c: _Consts, X: np.ndarray, th_ref, start: int, shape: tuple, ou
         s23 = np.where(degenerate, np.sin(t2 + t3), s23)
 
     # Wrist: R_ce = Ry(−θ23) Rz(−θ1) R, read as Rz(θ4) Ry(θ5) Rz(θ6).
-    c1 = np.repeat(np.cos(t1), 2, axis=1)
-    s1 = np.repeat(np.sin(t1), 2, axis=1)
-    u00 = c1 * r00[:, None] + s1 * r10[:, None]
-    u02 = c1 * r02[:, None] + s1 * r12[:, None]
-    e02 = c23 * u02 - s23 * r22[:, None]
-    e12 = c1 * r12[:, None] - s1 * r02[:, None]
-    e22 = s23 * u02 + c23 * r22[:, None]
-    e00 = c23 * u00 - s23 * r20[:, None]
-    e10 = c1 * r10[:, None] - s1 * r00[:, None]
-    e20 = s23 * u00 + c23 * r20[:, None]
+    # cos θ1, sin θ1 from atan2's arguments: (Cx·x + Cy·b, Cy·x − Cx·b) / (ρ·|(x, b)|).
+    den2 = rho2 * (XS * XS + b * b)
+    if np.all(den2 > 1e-30):
+        inv1 = 1.0 / np.sqrt(den2)
+        c1 = ((Cx * XS + Cy * b) * inv1)[_ARM_SHOULDER]
+        s1 = ((Cy * XS - Cx * b) * inv1)[_ARM_SHOULDER]
+    else:  # the wrist centre on axis 1 somewhere in the chunk
+        c1 = np.cos(t1)[_ARM_SHOULDER]
+        s1 = np.sin(t1)[_ARM_SHOULDER]
+    u00 = c1 * r00 + s1 * r10
+    u02 = c1 * r02 + s1 * r12
+    e02 = c23 * u02 - s23 * r22
+    e12 = c1 * r12 - s1 * r02
+    e22 = s23 * u02 + c23 * r22
+    e00 = c23 * u00 - s23 * r20
+    e10 = c1 * r10 - s1 * r00
+    e20 = s23 * u00 + c23 * r20
     h = np.sqrt(e02 * e02 + e12 * e12)
     t5 = np.arctan2(h, e22)
     wsing = h < WRIST_TOL
     t4 = np.arctan2(e12, e02)
-    hinv = 1.0 / np.where(wsing, 1.0, h)
+    any_sing = wsing.any()
+    hinv = 1.0 / (np.where(wsing, 1.0, h) if any_sing else h)
     c4 = e02 * hinv
     s4 = e12 * hinv
-    if wsing.any():
-        ref4 = 0.0 if th_ref is None else th_ref[:, 3:4]
+    if any_sing:
+        ref4 = 0.0 if th_ref is None else th_ref[:, 3]
         t4 = np.where(wsing, ref4, t4)
         c4 = np.where(wsing, np.cos(t4), c4)
         s4 = np.where(wsing, np.sin(t4), s4)
     aa = c4 * e00 + s4 * e10
     m10 = c4 * e10 - s4 * e00
     t6 = np.arctan2(m10, e22 * aa - h * e20)
-    # Flip: (θ4 + π, −θ5, θ6 + π); at the singularity keep θ4 and re-solve θ6.
-    if wsing.any():
-        fs = np.where(wsing, 1.0, -1.0)
-        t4f = np.where(wsing, t4, t4 + _PI)
-        t6f = np.arctan2(fs * m10, fs * e22 * aa + h * e20)
-    else:
-        t4f = t4 + _PI
-        t6f = np.arctan2(-m10, h * e20 - e22 * aa)
+    # Flip: (θ4 + π, −θ5, θ6 + π) (both atan2 arguments of θ6 change sign); at the
+    # singularity keep θ4 and re-solve θ6.
+    t4f = t4 + _PI
+    t6f = t6 + _PI
+    if any_sing:
+        t4f = np.where(wsing, t4, t4f)
+        t6f = np.where(wsing, np.arctan2(m10, e22 * aa + h * e20), t6f)
 
-    # Joint values.
-    q1, in1 = _joint(c, 0, t1)                 # (n, 2)
-    q2, in2 = _joint(c, 1, t2)                 # (n, 4)
+    # Joint values: q1 (2, n), q2 and q3 (4, n), q4..q6 (8, n).
+    q1, in1 = _joint(c, 0, t1)
+    q2, in2 = _joint(c, 1, t2)
     q3, in3 = _joint(c, 2, t3)
-    q4, in4 = _joint(c, 3, np.concatenate([t4, t4f], axis=1))   # (n, 8)
-    q5, in5 = _joint(c, 4, np.concatenate([t5, -t5], axis=1))
-    q6, in6 = _joint(c, 5, np.concatenate([t6, t6f], axis=1))
-    in_arm = np.repeat(in1, 2, axis=1) & in2 & in3
-    within = np.concatenate([in_arm, in_arm], axis=1) & in4 & in5 & in6
-    arm_exists = np.repeat(arm_exists2, 2, axis=1)
-    exists = np.concatenate([arm_exists, arm_exists], axis=1)
+    q4, in4 = _joint(c, 3, np.concatenate([t4, t4f]))
+    q5, in5 = _joint(c, 4, np.concatenate([t5, -t5]))
+    q6, in6 = _joint(c, 5, np.concatenate([t6, t6f]))
+    in_arm = in1[_ARM_SHOULDER] & in2 & in3
+    within = np.concatenate([in_arm, in_arm]) & in4 & in5 & in6
+    arm_exists = arm_exists2[_ARM_SHOULDER]
+    exists = np.concatenate([arm_exists, arm_exists])
 
     # FK of the returned values: the arm once per arm branch, the wrist per slot.
     f1 = q1 * c.signs[0] - c.offsets[0]
-    fc1 = np.repeat(np.cos(f1), 2, axis=1)
-    fs1 = np.repeat(np.sin(f1), 2, axis=1)
+    fc1 = np.cos(f1)[_ARM_SHOULDER]
+    fs1 = np.sin(f1)[_ARM_SHOULDER]
     f2 = q2 * c.signs[1] - c.offsets[1]
     f23 = f2 + (q3 * c.signs[2] - c.offsets[2])
     fcb, fsb = np.cos(f2), np.sin(f2)
     fc23, fs23 = np.cos(f23), np.sin(f23)
     cx1 = c2 * fsb + c3 * fs23 + a2 * fc23 + a1
-    dx = cx1 * fc1 - b * fs1 - Cx[:, None]
-    dy = cx1 * fs1 + b * fc1 - Cy[:, None]
-    dz = c2 * fcb + c3 * fc23 - a2 * fs23 + (c.c1 - Cz)[:, None]
+    dx = cx1 * fc1 - b * fs1 - Cx
+    dy = cx1 * fs1 + b * fc1 - Cy
+    dz = c2 * fcb + c3 * fc23 - a2 * fs23 + (c.c1 - Cz)
     uu = fc1 * dx + fs1 * dy
-    ex0 = (fc23 * uu - fs23 * dz)[:, None, :]
-    ey0 = (fc1 * dy - fs1 * dx)[:, None, :]
-    ez0 = (fs23 * uu + fc23 * dz)[:, None, :]
-    T = []
-    for j in range(3):  # T = R_0cᵀ R by columns
-        R0, R1, R2 = r[j][:, None], r[3 + j][:, None], r[6 + j][:, None]
-        uj = fc1 * R0 + fs1 * R1
-        T.append(((fc23 * uj - fs23 * R2)[:, None, :], (fc1 * R1 - fs1 * R0)[:, None, :],
-                  (fs23 * uj + fc23 * R2)[:, None, :]))
+    ex0 = fc23 * uu - fs23 * dz
+    ey0 = fc1 * dy - fs1 * dx
+    ez0 = fs23 * uu + fc23 * dz
     f4 = q4 * c.signs[3] - c.offsets[3]
     f5 = q5 * c.signs[4] - c.offsets[4]
     f6 = q6 * c.signs[5] - c.offsets[5]
-    C4, S4, C5, S5, C6, S6 = (g.reshape(n, 2, 4) for g in (np.cos(f4), np.sin(f4), np.cos(f5), np.sin(f5),
-                                                          np.cos(f6), np.sin(f6)))
+    if np.array_equal(f5[4:], -f5[:4]):
+        # θ5 of the flip is bit for bit the negated one (usual without an offset on
+        # joint 5): cos and sin are exactly even and odd, evaluate them once.
+        c5h, s5h = np.cos(f5[:4]), np.sin(f5[:4])
+        C5 = np.stack([c5h, c5h])
+        S5 = np.stack([s5h, -s5h])
+    else:
+        C5, S5 = np.cos(f5).reshape(2, 4, n), np.sin(f5).reshape(2, 4, n)
+    C4, S4, C6, S6 = (g.reshape(2, 4, n) for g in (np.cos(f4), np.sin(f4), np.cos(f6), np.sin(f6)))
     C4C5, S4C5 = C4 * C5, S4 * C5
-    E = (
-        (C4C5 * C6 - S4 * S6, S4C5 * C6 + C4 * S6, -S5 * C6),   # column 0
-        (-C4C5 * S6 - S4 * C6, C4 * C6 - S4C5 * S6, S5 * S6),   # column 1
-        (C4 * S5, S4 * S5, C5),                                 # column 2
-    )
-    ex, ey, ez = ex0, ey0, ez0
-    rot2 = 0.0
+    # Position error (arm frame) = centre error + (R_ce − T) w, accumulated in place.
+    acc = [np.broadcast_to(e, (2, 4, n)) for e in (ex0, ey0, ez0)]
+    owned = [False, False, False]
+    rot2 = np.zeros((2, 4, n))
+    d = np.empty((2, 4, n))
+    dd = np.empty((2, 4, n))
     for j, wj in enumerate((w0, w1, w2)):
-        d0 = E[j][0] - T[j][0]
-        d1 = E[j][1] - T[j][1]
-        d2 = E[j][2] - T[j][2]
-        rot2 = rot2 + (d0 * d0 + d1 * d1 + d2 * d2)
-        if wj != 0.0:
-            ex = ex + d0 * wj
-            ey = ey + d1 * wj
-            ez = ez + d2 * wj
-    # (With w = 0 the position error is the arm's alone, the same for both wrists.)
-    pos_err = np.broadcast_to(np.sqrt(ex * ex + ey * ey + ez * ez), (n, 2, 4)).reshape(n, 8)
-    rot_err = np.sqrt(0.5 * rot2).reshape(n, 8)
+        # Column j of R_ce(q4, q5, q6) against column j of T = R_0cᵀ R.
+        if j == 0:
+            E = (C4C5 * C6 - S4 * S6, S4C5 * C6 + C4 * S6, -S5 * C6)
+        elif j == 1:
+            E = (-C4C5 * S6 - S4 * C6, C4 * C6 - S4C5 * S6, S5 * S6)
+        else:
+            E = (C4 * S5, S4 * S5, C5)
+        R0, R1, R2 = r[j], r[3 + j], r[6 + j]
+        uj = fc1 * R0 + fs1 * R1
+        T = (fc23 * uj - fs23 * R2, fc1 * R1 - fs1 * R0, fs23 * uj + fc23 * R2)
+        for i in range(3):
+            np.subtract(E[i], T[i], out=d)
+            np.multiply(d, d, out=dd)
+            rot2 += dd
+            if wj != 0.0:
+                d *= wj
+                if owned[i]:
+                    acc[i] += d
+                else:
+                    acc[i] = acc[i] + d
+                    owned[i] = True
+    ex, ey, ez = acc
+    pos_err = np.broadcast_to(np.sqrt(ex * ex + ey * ey + ez * ez), (2, 4, n)).reshape(8, n)
+    rot_err = np.sqrt(0.5 * rot2).reshape(8, n)
 
-    # Write out; branches that do not exist become NaN.
+    # Write out (n, 8, ...); branches that do not exist become NaN.
     qo = out["q"]
-    qo[:, :, 0] = np.tile(np.repeat(q1, 2, axis=1), 2)
-    qo[:, :, 1] = np.tile(q2, 2)
-    qo[:, :, 2] = np.tile(q3, 2)
-    qo[:, :, 3] = q4
-    qo[:, :, 4] = q5
-    qo[:, :, 5] = q6
-    d = out["dist"]
-    d[:, :, 0] = nn[:, None]
+    qo[:, :, 0] = q1[_SLOT_SHOULDER].T
+    qo[:, :, 1] = np.concatenate([q2, q2]).T
+    qo[:, :, 2] = np.concatenate([q3, q3]).T
+    qo[:, :, 3] = q4.T
+    qo[:, :, 4] = q5.T
+    qo[:, :, 5] = q6.T
+    dist = out["dist"]
+    dist[:, :, 0] = nn[:, None]
     ephi = np.abs(phi)
-    ephi = np.minimum(ephi, _PI - ephi)
-    d[:, :4, 1] = ephi
-    d[:, 4:, 1] = ephi
-    ew = np.minimum(t5, _PI - t5)
-    d[:, :4, 2] = ew
-    d[:, 4:, 2] = ew
-    out["pos_err"][:] = pos_err
-    out["rot_err"][:] = rot_err
-    out["within"][:] = within & exists
+    ephi = np.minimum(ephi, _PI - ephi).T
+    dist[:, :4, 1] = ephi
+    dist[:, 4:, 1] = ephi
+    ew = np.minimum(t5, _PI - t5).T
+    dist[:, :4, 2] = ew
+    dist[:, 4:, 2] = ew
+    out["pos_err"][:] = pos_err.T
+    out["rot_err"][:] = rot_err.T
+    out["within"][:] = (within & exists).T
     if not exists.all():
-        gone = ~exists
+        gone = ~exists.T
         qo[gone] = np.nan
-        d[gone] = np.nan
+        dist[gone] = np.nan
         out["pos_err"][gone] = np.nan
         out["rot_err"][gone] = np.nan
     ce = out["centre"]
@@ -919,15 +940,17 @@ def _ik_single(c: _Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float)
             if h < WRIST_TOL:
                 t4 = 0.0 if q_ref is None else g3 * float(q_ref[3]) - o3
                 cw4, sw4 = cos(t4), sin(t4)
-                t4f, fs = t4, 1.0
+                aa = cw4 * e00 + sw4 * e10
+                m10 = cw4 * e10 - sw4 * e00
+                t6 = atan2(m10, e22 * aa - h * e20)
+                t4f, t6f = t4, atan2(m10, e22 * aa + h * e20)
             else:
                 t4 = atan2(e12, e02)
                 cw4, sw4 = e02 / h, e12 / h
-                t4f, fs = t4 + PI, -1.0
-            aa = cw4 * e00 + sw4 * e10
-            m10 = cw4 * e10 - sw4 * e00
-            t6 = atan2(m10, e22 * aa - h * e20)
-            t6f = atan2(fs * m10, fs * e22 * aa + h * e20)
+                aa = cw4 * e00 + sw4 * e10
+                m10 = cw4 * e10 - sw4 * e00
+                t6 = atan2(m10, e22 * aa - h * e20)
+                t4f, t6f = t4 + PI, t6 + PI
             aphi = abs(phi)
             ephi = aphi if aphi < PI - aphi else PI - aphi
             ew = t5 if t5 < PI - t5 else PI - t5
