@@ -29,6 +29,12 @@ _LAZY = {
     "load_job": "planners.jobs",
     "run_job": "planners.jobs",
     "torques": "planners.dynamics",
+    "check_torques": "planners.dynamics",
+    "Seam": "planners.accuracy",
+    "seams_from": "planners.accuracy",
+    "analyse": "planners.accuracy",
+    "format_accuracy_table": "planners.accuracy",
+    "plot_accuracy": "planners.accuracy",
     "simulate": "planners.simulation",
     "SimulationResult": "planners.simulation",
 }
