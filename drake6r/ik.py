@@ -142,9 +142,6 @@ class IKSolutions:
         The branch exists and its FK reproduces the pose to the tolerances.
     within_limits : ndarray of bool, shape (..., 8)
         ``q`` lies inside the model's joint range (False where NaN).
-    singular : ndarray of bool, shape (..., 8, 3)
-        Near a shoulder / elbow / wrist singularity (columns
-        :data:`SINGULARITIES`): ``singularity_distance <= SINGULAR_TOL``.
     singularity_distance : ndarray, shape (..., 8, 3)
         Shoulder: distance of the wrist centre from the plane through axis 1
         parallel to axis 2 (m; with b = 0, 0 means the centre is on axis 1).
@@ -168,7 +165,6 @@ class IKSolutions:
     q: np.ndarray
     valid: np.ndarray
     within_limits: np.ndarray
-    singular: np.ndarray
     singularity_distance: np.ndarray
     position_error: np.ndarray
     rotation_error: np.ndarray
@@ -193,6 +189,12 @@ class IKSolutions:
     def shape(self) -> tuple:
         """Batch shape ``...`` of the poses."""
         return self.status.shape
+
+    @property
+    def singular(self) -> np.ndarray:
+        """Near a shoulder / elbow / wrist singularity, (..., 8, 3) bool: the columns of
+        :data:`SINGULARITIES`, ``singularity_distance <= SINGULAR_TOL`` (False where NaN)."""
+        return self.singularity_distance <= _SING_ARR
 
     @property
     def feasible(self) -> np.ndarray:
@@ -221,7 +223,6 @@ class IKSolutions:
             q=self.q[index],
             valid=self.valid[index],
             within_limits=self.within_limits[index],
-            singular=self.singular[index],
             singularity_distance=self.singularity_distance[index],
             position_error=self.position_error[index],
             rotation_error=self.rotation_error[index],
@@ -767,9 +768,7 @@ def _solve_chunk(c: _Consts, X: np.ndarray, th_ref, start: int, shape: tuple, ou
 
 
 def _assemble(c: _Consts, q, within, pos_err, rot_err, dist, centre, q_ref, shape, pos_tol, rot_tol):
-    with np.errstate(invalid="ignore"):
-        valid = (pos_err <= pos_tol) & (rot_err <= rot_tol)
-        singular = dist <= _SING_ARR
+    valid = (pos_err <= pos_tol) & (rot_err <= rot_tol)  # NaN compares False, silently
     feasible = valid & within
     status = np.where(valid.any(axis=-1), STATUS_OUTSIDE_LIMITS, STATUS_OUT_OF_REACH)
     status = np.where(feasible.any(axis=-1), STATUS_OK, status).astype(np.int8)
@@ -777,7 +776,6 @@ def _assemble(c: _Consts, q, within, pos_err, rot_err, dist, centre, q_ref, shap
         q.reshape(shape + (8, 6)),
         valid.reshape(shape + (8,)),
         within.reshape(shape + (8,)),
-        singular.reshape(shape + (8, 3)),
         dist.reshape(shape + (8, 3)),
         pos_err.reshape(shape + (8,)),
         rot_err.reshape(shape + (8,)),
@@ -880,6 +878,7 @@ def _ik_single(c: _Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float)
     H0, H1, H2, H3, H4, H5 = c.hi_tl
     l0, l1, l2, l3, l4, l5 = c.lo_l
     h0, h1, h2, h3, h4, h5 = c.hi_l
+    W0, W1, W2, W3, W4, W5 = (j in c.wrap_joints for j in range(6))
     atan2, cos, sin, sqrt = math.atan2, math.cos, math.sin, math.sqrt
     PI, TWO_PI = _PI, _TWO_PI
 
@@ -920,7 +919,7 @@ def _ik_single(c: _Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float)
         if ok1:
             v = l0 if v < l0 else h0 if v > h0 else v
         else:
-            v, ok1 = _fit(v, 0, c)
+            v, ok1 = _fit(v, 0, c) if W0 else (v, False)
         q1 = v
         f1 = g0 * q1 - o0
         fc1, fs1 = cos(f1), sin(f1)
@@ -961,14 +960,14 @@ def _ik_single(c: _Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float)
             if ok:
                 v = l1 if v < l1 else h1 if v > h1 else v
             else:
-                v, ok = _fit(v, 1, c)
+                v, ok = _fit(v, 1, c) if W1 else (v, False)
             q2, ok_arm = v, ok1 and ok
             v = ((t3 + o2) * g2 + PI) % TWO_PI - PI
             ok = L2 <= v <= H2
             if ok:
                 v = l2 if v < l2 else h2 if v > h2 else v
             else:
-                v, ok = _fit(v, 2, c)
+                v, ok = _fit(v, 2, c) if W2 else (v, False)
             q3, ok_arm = v, ok_arm and ok
             f2 = g1 * q2 - o1
             g23 = f2 + (g2 * q3 - o2)
@@ -997,21 +996,21 @@ def _ik_single(c: _Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float)
                 if ok:
                     v = l3 if v < l3 else h3 if v > h3 else v
                 else:
-                    v, ok = _fit(v, 3, c)
+                    v, ok = _fit(v, 3, c) if W3 else (v, False)
                 q4, ok_all = v, ok_arm and ok
                 v = ((a5 + o4) * g4 + PI) % TWO_PI - PI
                 ok = L4 <= v <= H4
                 if ok:
                     v = l4 if v < l4 else h4 if v > h4 else v
                 else:
-                    v, ok = _fit(v, 4, c)
+                    v, ok = _fit(v, 4, c) if W4 else (v, False)
                 q5, ok_all = v, ok_all and ok
                 v = ((a6 + o5) * g5 + PI) % TWO_PI - PI
                 ok = L5 <= v <= H5
                 if ok:
                     v = l5 if v < l5 else h5 if v > h5 else v
                 else:
-                    v, ok = _fit(v, 5, c)
+                    v, ok = _fit(v, 5, c) if W5 else (v, False)
                 q6, ok_all = v, ok_all and ok
                 i6 = 6 * slot
                 qs[i6:i6 + 6] = q1, q2, q3, q4, q5, q6
@@ -1049,11 +1048,9 @@ def _ik_single(c: _Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float)
                 break
             status = STATUS_OUTSIDE_LIMITS
     floats = np.array(qs + err + dist + [Cx, Cy, Cz])
-    dist_a = floats[64:88].reshape(8, 3)
-    with np.errstate(invalid="ignore"):
-        singular = dist_a <= _SING_ARR
+    flags = np.array(valid + within)
     return IKSolutions._fast(
-        floats[:48].reshape(8, 6), np.array(valid), np.array(within), singular, dist_a, floats[48:56],
+        floats[:48].reshape(8, 6), flags[:8], flags[8:], floats[64:88].reshape(8, 3), floats[48:56],
         floats[56:64], np.array(status, dtype=np.int8), floats[88:], q_ref, c.robot, pos_tol, rot_tol,
     )
 
