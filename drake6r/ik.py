@@ -819,19 +819,22 @@ _SING_SH, _SING_EL, _SING_WR = SINGULAR_TOL
 
 
 def _fit(v: float, j: int, c: _Consts):
-    """A wrapped joint value outside the tolerant range: shift it by turns if that fits.
+    """A wrapped joint value outside the exact range: snap it if within ``LIMIT_TOL``,
+    else shift it by turns if that fits (joints whose range leaves [-π, π)).
 
-    Returns ``(value, ok)``; an ``ok`` value is snapped onto the exact range.
+    Returns ``(value, inside)``, the same steps as :func:`_joint`.
     """
-    lo, hi = c.lo_tl[j], c.hi_tl[j]
-    if j in c.wrap_joints:
-        if v < lo:
-            vv = v + _TWO_PI * math.ceil((lo - v) / _TWO_PI)
+    lo_t, hi_t = c.lo_tl[j], c.hi_tl[j]
+    if not lo_t <= v <= hi_t and j in c.wrap_joints:
+        if v < lo_t:
+            vv = v + _TWO_PI * math.ceil((lo_t - v) * (1.0 / _TWO_PI))
         else:
-            vv = v + _TWO_PI * math.floor((hi - v) / _TWO_PI)
-        if lo <= vv <= hi:
-            lo_l, hi_l = c.lo_l[j], c.hi_l[j]
-            return (lo_l if vv < lo_l else hi_l if vv > hi_l else vv), True
+            vv = v + _TWO_PI * math.floor((hi_t - v) * (1.0 / _TWO_PI))
+        if lo_t <= vv <= hi_t:
+            v = vv
+    if lo_t <= v <= hi_t:
+        lo, hi = c.lo_l[j], c.hi_l[j]
+        return (lo if v < lo else hi if v > hi else v), True
     return v, False
 
 
@@ -874,11 +877,9 @@ def _ik_single(c: _Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float)
     k, psi3 = c.k, c.psi3
     o0, o1, o2, o3, o4, o5 = c.off
     g0, g1, g2, g3, g4, g5 = c.sgn
-    L0, L1, L2, L3, L4, L5 = c.lo_tl
-    H0, H1, H2, H3, H4, H5 = c.hi_tl
     l0, l1, l2, l3, l4, l5 = c.lo_l
     h0, h1, h2, h3, h4, h5 = c.hi_l
-    W0, W1, W2, W3, W4, W5 = (j in c.wrap_joints for j in range(6))
+    floor, INV_TWO_PI = math.floor, 1.0 / _TWO_PI
     atan2, cos, sin, sqrt = math.atan2, math.cos, math.sin, math.sqrt
     PI, TWO_PI = _PI, _TWO_PI
 
@@ -914,12 +915,12 @@ def _ik_single(c: _Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float)
         u00, u02 = ct1 * r00 + st1 * r10, ct1 * r02 + st1 * r12
         e10, e12 = ct1 * r10 - st1 * r00, ct1 * r12 - st1 * r02
         # Joint 1 value and its FK trig, shared by both elbows and wrists.
-        v = ((t1 + o0) * g0 + PI) % TWO_PI - PI
-        ok1 = L0 <= v <= H0
-        if ok1:
-            v = l0 if v < l0 else h0 if v > h0 else v
-        else:
-            v, ok1 = _fit(v, 0, c) if W0 else (v, False)
+        v = (t1 + o0) * g0
+        if not -PI <= v < PI:
+            v -= TWO_PI * floor((v + PI) * INV_TWO_PI)
+        ok1 = l0 <= v <= h0
+        if not ok1:
+            v, ok1 = _fit(v, 0, c)
         q1 = v
         f1 = g0 * q1 - o0
         fc1, fs1 = cos(f1), sin(f1)
@@ -955,19 +956,19 @@ def _ik_single(c: _Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float)
             ew = t5 if t5 < PI - t5 else PI - t5
 
             # Joint values 2, 3 and the arm's FK (shared by both wrist slots).
-            v = ((t2 + o1) * g1 + PI) % TWO_PI - PI
-            ok = L1 <= v <= H1
-            if ok:
-                v = l1 if v < l1 else h1 if v > h1 else v
-            else:
-                v, ok = _fit(v, 1, c) if W1 else (v, False)
+            v = (t2 + o1) * g1
+            if not -PI <= v < PI:
+                v -= TWO_PI * floor((v + PI) * INV_TWO_PI)
+            ok = l1 <= v <= h1
+            if not ok:
+                v, ok = _fit(v, 1, c)
             q2, ok_arm = v, ok1 and ok
-            v = ((t3 + o2) * g2 + PI) % TWO_PI - PI
-            ok = L2 <= v <= H2
-            if ok:
-                v = l2 if v < l2 else h2 if v > h2 else v
-            else:
-                v, ok = _fit(v, 2, c) if W2 else (v, False)
+            v = (t3 + o2) * g2
+            if not -PI <= v < PI:
+                v -= TWO_PI * floor((v + PI) * INV_TWO_PI)
+            ok = l2 <= v <= h2
+            if not ok:
+                v, ok = _fit(v, 2, c)
             q3, ok_arm = v, ok_arm and ok
             f2 = g1 * q2 - o1
             g23 = f2 + (g2 * q3 - o2)
@@ -991,26 +992,26 @@ def _ik_single(c: _Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float)
 
             arm = 2 * sh + el
             for slot, a4, a5, a6 in ((arm, t4, t5, t6), (arm + 4, t4f, -t5, t6f)):
-                v = ((a4 + o3) * g3 + PI) % TWO_PI - PI
-                ok = L3 <= v <= H3
-                if ok:
-                    v = l3 if v < l3 else h3 if v > h3 else v
-                else:
-                    v, ok = _fit(v, 3, c) if W3 else (v, False)
+                v = (a4 + o3) * g3
+                if not -PI <= v < PI:
+                    v -= TWO_PI * floor((v + PI) * INV_TWO_PI)
+                ok = l3 <= v <= h3
+                if not ok:
+                    v, ok = _fit(v, 3, c)
                 q4, ok_all = v, ok_arm and ok
-                v = ((a5 + o4) * g4 + PI) % TWO_PI - PI
-                ok = L4 <= v <= H4
-                if ok:
-                    v = l4 if v < l4 else h4 if v > h4 else v
-                else:
-                    v, ok = _fit(v, 4, c) if W4 else (v, False)
+                v = (a5 + o4) * g4
+                if not -PI <= v < PI:
+                    v -= TWO_PI * floor((v + PI) * INV_TWO_PI)
+                ok = l4 <= v <= h4
+                if not ok:
+                    v, ok = _fit(v, 4, c)
                 q5, ok_all = v, ok_all and ok
-                v = ((a6 + o5) * g5 + PI) % TWO_PI - PI
-                ok = L5 <= v <= H5
-                if ok:
-                    v = l5 if v < l5 else h5 if v > h5 else v
-                else:
-                    v, ok = _fit(v, 5, c) if W5 else (v, False)
+                v = (a6 + o5) * g5
+                if not -PI <= v < PI:
+                    v -= TWO_PI * floor((v + PI) * INV_TWO_PI)
+                ok = l5 <= v <= h5
+                if not ok:
+                    v, ok = _fit(v, 5, c)
                 q6, ok_all = v, ok_all and ok
                 i6 = 6 * slot
                 qs[i6:i6 + 6] = q1, q2, q3, q4, q5, q6
@@ -1139,9 +1140,11 @@ def ik(robot: Robot, X, q_ref=None, *, position_tol: float = 1e-9, rotation_tol:
     X = _check_poses(X)
     if q_ref is not None:
         try:
-            np.broadcast_shapes(q_ref.shape[:-1], X.shape[:-2])
-        except ValueError as exc:
+            fits = np.broadcast_shapes(q_ref.shape[:-1], X.shape[:-2]) == X.shape[:-2]
+        except ValueError:
+            fits = False
+        if not fits:
             raise InputError(
                 f"Expected q_ref of shape (6,) or {X.shape[:-2] + (6,)} to match the poses, got {q_ref.shape}"
-            ) from exc
+            )
     return _ik_batch(c, X, q_ref, position_tol, rotation_tol)
