@@ -51,13 +51,42 @@ def _view(robot, args):
     return RobotView(robot, port=getattr(args, "port", None))
 
 
-def _serve(view, args) -> None:
-    """Say where the live view is and keep it up until Ctrl-C or ``--duration``."""
+TIME_SLIDER = "plan time (s)"
+
+
+def _stop_on_sigterm() -> None:
+    """Let SIGTERM end a live view like Ctrl-C does (a clean exit, status 0)."""
+    import signal
+
+    def handler(signum, frame):
+        raise KeyboardInterrupt
+
+    signal.signal(signal.SIGTERM, handler)
+
+
+def _serve(view, args, trajectory=None) -> None:
+    """Say where the live view is and keep it up until Ctrl-C or ``--duration``.
+
+    With a trajectory, a "plan time" slider puts the robot at that instant
+    (while the animation is paused).
+    """
+    meshcat = view.meshcat
+    last = None
+    if trajectory is not None:
+        start = trajectory.t0 if getattr(args, "time", None) is None else args.time
+        meshcat.AddSlider(TIME_SLIDER, trajectory.t0, trajectory.tf, 0.01, start)
+        last = meshcat.GetSliderValue(TIME_SLIDER)
     print(f"Meshcat: {view.url}  (Ctrl-C to stop)", flush=True)
     deadline = None if args.duration is None else time.monotonic() + args.duration
+    _stop_on_sigterm()
     try:
         while deadline is None or time.monotonic() < deadline:
-            time.sleep(0.1)
+            time.sleep(0.05)
+            if trajectory is not None:
+                t = meshcat.GetSliderValue(TIME_SLIDER)
+                if t != last:
+                    view.show(trajectory.at(t)[0])
+                    last = t
     except KeyboardInterrupt:
         pass
     print("Meshcat stopped", flush=True)
@@ -74,7 +103,7 @@ def _decimate(points: np.ndarray, spacing: float) -> np.ndarray:
     return points[keep]
 
 
-def _job_scene(view, result) -> float:
+def _job_scene(view, result, *, autoplay: bool = True) -> float:
     """Seams, TCP trace, targets and the animation of a planned job; returns the duration (s)."""
     from drake6r.kinematics import fk
 
@@ -85,7 +114,7 @@ def _job_scene(view, result) -> float:
     view.tube("tcp_trace", _decimate(p_trace, 0.005), radius=0.002,
               color=(0.10, 0.75, 0.30, 1.0))
     view.points("targets", np.array([m.X_goal[:3, 3] for m in result.moves]))
-    return view.animate(tr.t, tr.q)
+    return view.animate(tr.t, tr.q, autoplay=autoplay)
 
 
 # -- commands -------------------------------------------------------------------------------------
@@ -167,7 +196,8 @@ def cmd_show(args) -> int:
         print(f"TCP {_format_pose(X)}", flush=True)
 
     view = RobotView(robot, port=args.port, sliders=True, on_tcp_pose=readout)
-    print(f"Meshcat: {view.url}  (joint sliders; Stop, Escape or Ctrl-C to end)", flush=True)
+    print(f"Meshcat: {view.url}  (joint sliders; Stop jogging, Escape or Ctrl-C to end)", flush=True)
+    _stop_on_sigterm()
     try:
         q_end = view.jog(timeout=args.duration, q=q)
         print("final q (deg): " + " ".join(f"{v:.3f}" for v in np.degrees(q_end)))
@@ -186,6 +216,11 @@ def _plan(job_path, args) -> int:
     if not result.ok:
         print(f"error: {result.reason}", file=sys.stderr)
         return EXIT_INFEASIBLE
+    tr = result.trajectory
+    if getattr(args, "time", None) is not None and not tr.t0 <= args.time <= tr.tf:
+        from drake6r.errors import InputError
+
+        raise InputError(f"--time: expected a time in [{tr.t0:g}, {tr.tf:g}] s, got {args.time:g}")
     # (issue 6) --simulate hooks in here: simulate the planned result and print its accuracy table.
     if args.csv:
         Path(args.csv).parent.mkdir(parents=True, exist_ok=True)
@@ -204,7 +239,12 @@ def _plan(job_path, args) -> int:
             print(f"wrote {path} ({duration:.1f} s animation; open it offline in a browser, "
                   f"?t=SECONDS opens it paused at a time)")
         if args.meshcat:
-            _serve(view, args)
+            tr = result.trajectory
+            if args.time is not None:
+                # Open paused at --time: no autoplay, the robot where the plan is then.
+                _job_scene(view, result, autoplay=False)
+                view.show(tr.at(args.time)[0])
+            _serve(view, args, trajectory=tr)
     return EXIT_OK
 
 
@@ -255,6 +295,8 @@ def build_parser() -> argparse.ArgumentParser:
                                  "(t_s, q rad, qd rad/s, qdd rad/s2, tau Nm)")
     p.add_argument("--plots", metavar="DIR", help="write joints.png and tcp_speed.png into DIR")
     _meshcat_options(p)
+    p.add_argument("--time", type=float, default=None, metavar="SECONDS",
+                   help="with --meshcat: open the live view paused at this time of the plan")
     p.set_defaults(func=cmd_plan)
 
     p = sub.add_parser("fk", help="forward kinematics: pose and roll/pitch/yaw of a configuration")
@@ -289,7 +331,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("demo", help="the main job: plan the welding job, write out/replay.html and plots")
     p.add_argument("--out", default="out", help="output folder (default: out)")
-    p.set_defaults(func=cmd_demo, meshcat=False, port=None, duration=None)
+    p.set_defaults(func=cmd_demo, meshcat=False, port=None, duration=None, time=None)
     return parser
 
 

@@ -203,7 +203,7 @@ class RobotView:
         # Look at the arm from the front-left, a little above the shoulder.
         reach = _reach(self.robot)
         target = self._to_world(np.array([[0.45 * reach, 0.0, 0.5 * reach]]))[0]
-        camera = self._to_world(np.array([[1.5 * reach, 1.3 * reach, 0.9 * reach]]))[0]
+        camera = self._to_world(np.array([[1.8 * reach, 1.5 * reach, 1.0 * reach]]))[0]
         self.meshcat.SetCameraPose(camera, target)
 
     def show(self, q) -> None:
@@ -316,7 +316,7 @@ class RobotView:
 
     # -- animation -------------------------------------------------------------
 
-    def animate(self, t, q) -> float:
+    def animate(self, t, q, *, autoplay: bool = True) -> float:
         """Record a trajectory as the scene's animation.
 
         Parameters
@@ -325,6 +325,10 @@ class RobotView:
             Times in s, non-decreasing.
         q : array_like, shape (n, 6)
             Joint positions in rad.
+        autoplay : bool
+            Play when a page opens; otherwise the page waits for "play" in
+            Meshcat's Animations controls and shows the robot where
+            :meth:`show` last put it.
 
         Returns
         -------
@@ -350,6 +354,7 @@ class RobotView:
             self.plant.set_positions(self._plant_context, qk)
             self.visualizer.ForcedPublish(vis_context)
         self.visualizer.StopRecording()
+        self.visualizer.get_mutable_recording().set_autoplay(autoplay)
         self.visualizer.PublishRecording()
         # The robot stands at the start when the animation is not playing.
         self.context.SetTime(0.0)
@@ -381,7 +386,7 @@ class RobotView:
         return sliders
 
     def jog(self, *, timeout: float | None = None, q=None) -> np.ndarray:
-        """Serve joint sliders and a live TCP read-out until Stop, Escape or ``timeout``.
+        """Serve joint sliders and a live TCP read-out until "Stop jogging", Escape or ``timeout``.
 
         Parameters
         ----------
@@ -397,10 +402,36 @@ class RobotView:
         """
         if self._sliders is None:
             raise InputError("This view has no joint sliders: create it with RobotView(..., sliders=True)")
+        import time
+
+        if timeout is not None and not timeout >= 0:
+            raise InputError(f"Expected timeout >= 0 s, got {timeout!r}")
         if q is not None:
             q = check_joints(q)
+            if q.shape != (6,):
+                raise InputError(f"Expected one configuration q of shape (6,), got shape {q.shape}")
             self._sliders.SetPositions(q)
-        return np.asarray(self._sliders.Run(self.diagram, timeout))
+        # Our own loop rather than JointSliders.Run: Ctrl-C reaches Python between polls.
+        stop = "Stop jogging"
+        self.meshcat.AddButton(stop, "Escape")
+        slider_context = self._sliders.GetMyContextFromRoot(self.context)
+        deadline = None if timeout is None else time.monotonic() + timeout
+        last = None
+        try:
+            while True:
+                q_now = np.array(self._sliders.get_output_port().Eval(slider_context))
+                if last is None or not np.array_equal(q_now, last):
+                    self.plant.set_positions(self._plant_context, q_now)
+                    self.diagram.ForcedPublish(self.context)
+                    last = q_now
+                if self.meshcat.GetButtonClicks(stop) > 0:
+                    break
+                if deadline is not None and time.monotonic() >= deadline:
+                    break
+                time.sleep(0.03)
+        finally:
+            self.meshcat.DeleteButton(stop)
+        return last
 
 
 def _reach(robot: Robot) -> float:

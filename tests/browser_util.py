@@ -85,3 +85,150 @@ def changed_fraction(a: np.ndarray, b: np.ndarray, region: np.ndarray | None = N
     if region is not None:
         return float(diff[region].mean()) if region.any() else 0.0
     return float(diff.mean())
+
+
+class Browser:
+    """Headless Chromium driven over the DevTools protocol on a pipe (``--remote-debugging-pipe``).
+
+    One launch serves several pages and screenshots, and a page can be
+    waited on and scripted (e.g. to pause the Meshcat animation at a time),
+    which ``--screenshot`` cannot do.  Messages are JSON separated by NUL on
+    the child's file descriptors 3 (commands) and 4 (replies and events).
+    """
+
+    def __init__(self, *, width: int = 1280, height: int = 800):
+        self._profile = tempfile.TemporaryDirectory(prefix="drake6r-chromium-")
+        to_child_r, self._to_child = os.pipe()
+        self._from_child, from_child_w = os.pipe()
+        flags = [f for f in _FLAGS if not f.startswith("--window-size")]
+        cmd = [chromium(), *flags, f"--window-size={width},{height}",
+               f"--user-data-dir={self._profile.name}", "--remote-debugging-pipe", "about:blank"]
+
+        def child_fds():
+            import fcntl
+
+            # Lift both ends above 4 first so neither dup2 clobbers the other, then place them
+            # at 3 and 4 (os.dup2 makes the copies inheritable across exec).
+            r = fcntl.fcntl(to_child_r, fcntl.F_DUPFD, 10)
+            w = fcntl.fcntl(from_child_w, fcntl.F_DUPFD, 10)
+            os.dup2(r, 3)
+            os.dup2(w, 4)
+
+        self._proc = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
+                                      stderr=subprocess.DEVNULL,
+                                      preexec_fn=child_fds, close_fds=False)
+        os.close(to_child_r)
+        os.close(from_child_w)
+        self._buffer = b""
+        self._id = 0
+        self.size = (width, height)
+
+    def _send(self, method: str, params: dict | None = None, session: str | None = None,
+              timeout: float = 60.0) -> dict:
+        import json
+        import select
+        import time
+
+        self._id += 1
+        msg = {"id": self._id, "method": method, "params": params or {}}
+        if session:
+            msg["sessionId"] = session
+        os.write(self._to_child, json.dumps(msg).encode() + b"\0")
+        deadline = time.monotonic() + timeout
+        while True:
+            while b"\0" in self._buffer:
+                raw, self._buffer = self._buffer.split(b"\0", 1)
+                reply = json.loads(raw)
+                if reply.get("id") == self._id:
+                    if "error" in reply:
+                        raise RuntimeError(f"{method}: {reply['error']}")
+                    return reply.get("result", {})
+            left = deadline - time.monotonic()
+            if left <= 0:
+                raise TimeoutError(f"Chromium did not answer {method} within {timeout} s")
+            ready, _, _ = select.select([self._from_child], [], [], left)
+            if ready:
+                chunk = os.read(self._from_child, 1 << 20)
+                if not chunk:
+                    raise RuntimeError("Chromium closed the DevTools pipe")
+                self._buffer += chunk
+
+    def open(self, url: str) -> str:
+        """Open ``url`` in a new page; returns the page's session id."""
+        target = self._send("Target.createTarget", {"url": "about:blank"})["targetId"]
+        session = self._send("Target.attachToTarget", {"targetId": target, "flatten": True})["sessionId"]
+        w, h = self.size
+        self._send("Emulation.setDeviceMetricsOverride",
+                   {"width": w, "height": h, "deviceScaleFactor": 1, "mobile": False}, session)
+        self._send("Page.enable", {}, session)
+        self._send("Page.navigate", {"url": url}, session)
+        return session
+
+    def evaluate(self, session: str, expression: str):
+        """The value of a JavaScript expression in the page (promises awaited)."""
+        result = self._send("Runtime.evaluate", {"expression": expression, "awaitPromise": True,
+                                                 "returnByValue": True}, session)
+        if "exceptionDetails" in result:
+            raise RuntimeError(f"{expression!r} raised {result['exceptionDetails']}")
+        return result["result"].get("value")
+
+    def wait_for(self, session: str, expression: str, *, timeout: float = 60.0, poll: float = 0.25):
+        """Poll until a JavaScript expression is truthy; fails the test on timeout."""
+        import time
+
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            try:
+                if self.evaluate(session, expression):
+                    return
+            except RuntimeError:
+                pass  # the page is still loading
+            time.sleep(poll)
+        pytest.fail(f"the page never made {expression!r} true within {timeout} s")
+
+    def screenshot(self, session: str, png: Path) -> np.ndarray:
+        """Capture the page as PNG (also written to ``png``); returns (H, W, 3) uint8."""
+        import base64
+
+        from matplotlib.image import imread
+
+        data = self._send("Page.captureScreenshot", {"format": "png"}, session)["data"]
+        png = Path(png)
+        png.write_bytes(base64.b64decode(data))
+        image = imread(png)
+        if image.dtype != np.uint8:
+            image = np.round(image * 255).astype(np.uint8)
+        return image[..., :3]
+
+    def close(self):
+        try:
+            self._send("Browser.close", timeout=10)
+        except (RuntimeError, TimeoutError, OSError):
+            pass
+        try:
+            self._proc.wait(timeout=20)
+        except subprocess.TimeoutExpired:
+            self._proc.kill()
+            self._proc.wait()
+        for fd in (self._to_child, self._from_child):
+            try:
+                os.close(fd)
+            except OSError:
+                pass
+        self._profile.cleanup()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+
+#: JavaScript: true once Meshcat has the robot and its animation, if any, loaded.
+MESHCAT_READY = ("typeof viewer !== 'undefined' && viewer.scene_tree.children['drake'] !== undefined"
+                 " && viewer.scene_tree.children['drake'].children['robot'] !== undefined")
+
+#: JavaScript: pause the Meshcat animation at time {t} (seconds) and redraw; resolves after two frames.
+MESHCAT_SEEK = ("new Promise(r => {{ const a = viewer.animator; a.pause(); a.seek({t}); "
+                "a.display_progress({t}); viewer.set_dirty(); "
+                "requestAnimationFrame(() => requestAnimationFrame(() => r(a.actions.length))); }})")

@@ -1,0 +1,124 @@
+"""drake6r.viz without a browser: the scene tree, inputs, the HTML export, localhost only."""
+
+from __future__ import annotations
+
+import socket
+
+import numpy as np
+import pytest
+
+import drake6r
+from drake6r.errors import InputError
+from drake6r.viz import RobotView, start_meshcat, write_text_atomic
+
+
+@pytest.fixture(scope="module")
+def meshcat():
+    return start_meshcat()
+
+
+@pytest.fixture
+def view(hk6r, meshcat):
+    meshcat.Delete()
+    meshcat.DeleteRecording()
+    return RobotView(hk6r, meshcat=meshcat)
+
+
+def _outside_address():
+    """A non-loopback IPv4 address of this machine, or None."""
+    try:
+        with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+            s.connect(("192.0.2.1", 9))  # TEST-NET-1: nothing is sent for UDP connect
+            addr = s.getsockname()[0]
+    except OSError:
+        return None
+    return None if addr.startswith("127.") else addr
+
+
+def test_meshcat_listens_on_localhost_only(meshcat):
+    url = meshcat.web_url()
+    assert url.startswith("http://localhost:")
+    port = meshcat.port()
+    with socket.create_connection(("127.0.0.1", port), timeout=5):
+        pass
+    addr = _outside_address()
+    if addr is None:
+        pytest.skip("no non-loopback IPv4 address to test against")
+    with pytest.raises(OSError), socket.create_connection((addr, port), timeout=5):
+        pass
+
+
+def test_robot_and_overlays_are_in_the_scene(view, hk6r):
+    view.show(np.zeros(6))
+    m = view.meshcat
+    assert m.HasPath("/drake/robot")
+    p = drake6r.fk(hk6r, np.radians([[0, 20, 100, 0, 60, 0], [20, 20, 100, 0, 60, 0],
+                                     [20, 30, 90, 0, 60, 0]]))[:, :3, 3]
+    view.tube("seam", p)
+    assert m.HasPath("/overlays/seam/segment_0") and m.HasPath("/overlays/seam/segment_1")
+    assert not m.HasPath("/overlays/seam/segment_2")
+    view.points("targets", p)
+    assert all(m.HasPath(f"/overlays/targets/{j}") for j in range(3))
+    path = view.ghost(np.radians([30, 10, 60, 0, 45, 0]))
+    assert m.HasPath(path)
+    # A ghost draws every visual geometry of every body: as many as the plant registers.
+    plant = view.plant.plant
+    n_visual = sum(len(plant.GetVisualGeometriesForBody(plant.get_body(i)))
+                   for i in plant.GetBodyIndices(view.plant.model_instance))
+    assert n_visual > 10
+
+
+def test_animation_duration_and_html_growth(view):
+    t = np.linspace(0.0, 2.0, 21)
+    q = np.outer(t / 2.0, np.radians([60, 10, -20, 30, 20, 90]))
+    html_still = view.static_html()
+    duration = view.animate(t, q)
+    assert duration == pytest.approx(2.0, abs=1.0 / 30.0)
+    html = view.static_html()
+    assert len(html) > len(html_still) + 10_000  # the recorded frames are in it
+    assert "a.seek(t)" in html and html.count("</body>") == 1
+    assert "a.seek(t)" not in view.static_html(seekable=False)
+
+
+@pytest.mark.parametrize("call, match", [
+    (lambda v: v.show([0, 0, np.nan, 0, 0, 0]), "NaN|finite|nan"),
+    (lambda v: v.show(np.zeros(5)), "shape"),
+    (lambda v: v.animate([0, 1, 0.5], np.zeros((3, 6))), "non-decreasing"),
+    (lambda v: v.animate([0, 1], np.zeros((3, 6))), "shape"),
+    (lambda v: v.animate([0, 1], np.full((2, 6), np.nan)), "NaN|finite|nan"),
+    (lambda v: v.tube("x", np.zeros((4, 2))), r"shape \(n, 3\)"),
+    (lambda v: v.points("x", [[0, 0, np.inf]]), "finite"),
+    (lambda v: v.ghost(np.zeros(6), alpha=1.5), "alpha"),
+    (lambda v: v.tube("x", np.eye(3), color=(1, 0)), "colour"),
+], ids=["nan-q", "short-q", "time-back", "t-q-mismatch", "nan-trajectory", "bad-points", "inf-point",
+        "bad-alpha", "bad-colour"])
+def test_bad_input_raises_input_error(view, call, match):
+    with pytest.raises(InputError, match=match):
+        call(view)
+
+
+def test_jog_needs_sliders(view):
+    with pytest.raises(InputError, match="sliders=True"):
+        view.jog(timeout=0.0)
+
+
+def test_port_must_be_valid():
+    with pytest.raises(InputError, match="port"):
+        start_meshcat(port=70000)
+
+
+def test_write_text_atomic_replaces_and_leaves_no_temporary(tmp_path):
+    target = tmp_path / "sub" / "a.html"
+    write_text_atomic(target, "one")
+    write_text_atomic(target, "two")
+    assert target.read_text() == "two"
+    assert [p.name for p in target.parent.iterdir()] == ["a.html"]
+    assert target.stat().st_mode & 0o044  # readable by others, not mkstemp's 0600
+
+
+def test_save_html_writes_the_scene(view, tmp_path):
+    view.show(np.zeros(6))
+    path = view.save_html(tmp_path / "scene.html")
+    text = path.read_text()
+    assert text.startswith("<!DOCTYPE html>") and "a.seek(t)" in text
+    assert len(text) > 1_000_000  # meshcat.js is inlined: the file opens offline
