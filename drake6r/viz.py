@@ -41,7 +41,7 @@ log = logging.getLogger(__name__)
 SEAM_COLOR = (0.10, 0.45, 0.95, 0.85)
 TRACE_COLOR = (0.10, 0.75, 0.30, 1.0)
 WAYPOINT_COLOR = (0.95, 0.85, 0.10, 1.0)
-GHOST_ALPHA = 0.25
+GHOST_ALPHA = 0.35
 
 # Injected into the exported HTML: ``?t=SECONDS`` opens the animation paused at that time.
 _SEEK_SCRIPT = """
@@ -201,9 +201,9 @@ class RobotView:
 
     def _set_camera(self):
         # Look at the arm from the front-left, a little above the shoulder.
-        reach = _reach(self.robot)
-        target = self._to_world(np.array([[0.45 * reach, 0.0, 0.5 * reach]]))[0]
-        camera = self._to_world(np.array([[1.8 * reach, 1.5 * reach, 1.0 * reach]]))[0]
+        size = _reach(self.robot)
+        target = self._to_world(np.array([[0.2 * size, 0.0, 0.2 * size]]))[0]
+        camera = self._to_world(np.array([[0.8 * size, 0.68 * size, 0.45 * size]]))[0]
         self.meshcat.SetCameraPose(camera, target)
 
     def show(self, q) -> None:
@@ -435,11 +435,13 @@ class RobotView:
 
 
 def _reach(robot: Robot) -> float:
-    """A rough reach of the arm (m): base-to-TCP distance with the arm stretched."""
-    from drake6r.kinematics import flange_pose
-
-    X = flange_pose(robot, np.zeros(6)) @ robot.X_FT
-    return max(float(np.linalg.norm(X[:3, 3])), 0.5)
+    """The arm's size (m): the sum of its link lengths and the tool's, a scale for the camera."""
+    p = robot.opw
+    if p is not None:
+        size = abs(p.a1) + abs(p.a2) + abs(p.b) + p.c1 + p.c2 + p.c3 + p.c4
+    else:
+        size = float(np.sum(np.abs(robot.dh.a)) + np.sum(np.abs(robot.dh.d)))
+    return max(size + float(np.linalg.norm(robot.X_FT[:3, 3])), 0.5)
 
 
 def format_pose(X) -> tuple[str, str]:
