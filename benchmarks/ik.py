@@ -173,14 +173,17 @@ def main(argv=None):
               for i in range(n_drake_seeded)]
     t = (time.perf_counter() - t0) / n_drake_seeded
     rows.append(("Drake InverseKinematics, seeded (1 solve)", t, np.mean([r.success for r in seeded]), None,
-                 f"{n_drake_seeded} poses, seed = q + N(0, 0.05)"))
+                 f"{n_drake_seeded} poses, seed = q + N(0, 0.05); SNOPT is_success() on "
+                 f"{sum(r.n_drake_success for r in seeded)}"))
     t0 = time.perf_counter()
     multi = [drake_ik(robot, X[i], n_starts=n_starts, rng=rng) for i in range(n_drake_multi)]
     t = (time.perf_counter() - t0) / n_drake_multi
     ours_count = np.mean([len(sol[i].solutions()) for i in range(n_drake_multi)])
     rows.append((f"Drake InverseKinematics, multi-start ({n_starts} starts)", t,
                  np.mean([len(r.q) for r in multi]), None,
-                 f"{n_drake_multi} poses; ours: {ours_count:.1f} solutions in limits"))
+                 f"{n_drake_multi} poses; ours: {ours_count:.1f} solutions in limits; converged "
+                 f"{sum(r.n_converged for r in multi)}/{n_drake_multi * n_starts} starts, SNOPT is_success() "
+                 f"{sum(r.n_drake_success for r in multi)}"))
 
     print()
     print(f"{'solver':<50} {'per pose':>12} {'vs ours':>9} {'sol/pose':>9} {'max err':>9}  note")

@@ -44,6 +44,9 @@ class DrakeIKResult:
         Solves run.
     n_converged : int
         Solves whose FK residual met the tolerance (duplicates included).
+    n_drake_success : int
+        Solves for which SNOPT's ``is_success()`` was true (before the Newton
+        polish; for comparison only, it is not what decides).
     success : bool
         At least one solution.
     reason : str
@@ -55,6 +58,7 @@ class DrakeIKResult:
     rotation_error: np.ndarray
     n_starts: int
     n_converged: int
+    n_drake_success: int
     success: bool
     reason: str
 
@@ -91,10 +95,11 @@ class _DrakeIK:
         prog = ik.get_mutable_prog()
         for q0 in starts:
             prog.SetInitialGuess(ik.q(), q0)
-            q = self.solver.Solve(prog, None, self.options).GetSolution(ik.q())
+            result = self.solver.Solve(prog, None, self.options)
+            q = result.GetSolution(ik.q())
             if refine and np.all(np.isfinite(q)):
                 q = self.polish(X, q)
-            yield q
+            yield q, result.is_success()
 
     def polish(self, X: np.ndarray, q: np.ndarray, iterations: int = 12) -> np.ndarray:
         """Newton steps on Drake's own kinematics (pose and Jacobian from the plant).
@@ -178,7 +183,9 @@ def drake_ik(robot: Robot, X, q_seed=None, *, n_starts: int = 1, rng=None, posit
     found, errs, n_conv = [], [], 0
     starts = [q_seed] if q_seed is not None else []
     starts += [rng.uniform(robot.q_lower, robot.q_upper) for _ in range(n_starts - len(starts))]
-    for q in s.solve(X, starts, refine):
+    n_drake_success = 0
+    for q, drake_success in s.solve(X, starts, refine):
+        n_drake_success += bool(drake_success)
         if not np.all(np.isfinite(q)) or not robot.within_limits(q, tol=1e-9):
             continue
         q = np.clip(q, robot.q_lower, robot.q_upper)
@@ -197,7 +204,8 @@ def drake_ik(robot: Robot, X, q_seed=None, *, n_starts: int = 1, rng=None, posit
         f"no start of {n_starts} converged to the pose within {position_tol:g} m / {rotation_tol:g} rad "
         "inside the joint limits (unreachable, or the starts missed it)")
     return DrakeIKResult(q=q, position_error=e[:, 0], rotation_error=e[:, 1], n_starts=n_starts,
-                         n_converged=n_conv, success=bool(found), reason=reason)
+                         n_converged=n_conv, n_drake_success=n_drake_success, success=bool(found),
+                         reason=reason)
 
 
 def same_solution(q_a, q_b, tol: float = 1e-5) -> bool:
