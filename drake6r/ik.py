@@ -26,7 +26,9 @@ Singularities are solved, flagged and measured, never crashed on:
 * shoulder (wrist centre on axis 1, only possible with b = 0): θ1 is free and
   taken from ``q_ref`` (or 0) once the centre is within ``SHOULDER_TOL`` of it;
 * elbow stretched or folded (the two elbow branches meet); ``cos φ`` is
-  clamped to ±1 within ``ELBOW_TOL`` (poses a hair outside the reach).
+  clamped to ±1 within ``ELBOW_TOL`` (poses a hair outside the reach); folded
+  with c2 = √(a2² + c3²) the wrist centre sits on axis 2 and θ2 is free: taken
+  from ``q_ref`` (or 0).
 
 Joint values are wrapped into ``[-π, π)`` and then shifted by 2π where that
 brings them inside the joint range; for joints whose range spans more than
@@ -627,10 +629,9 @@ def _solve_chunk(c: _Consts, X: np.ndarray, th_ref, start: int, shape: tuple, ou
     cp, spsi = math.cos(c.psi3), math.sin(c.psi3)
     c23 = cg * cp + sg * spsi
     s23 = sg * cp - cg * spsi
-    degenerate = ~(s2 > 1e-24)  # wrist centre on axis 2: θ2 free, take the trig path
+    degenerate = ~(s2 > 1e-24)  # wrist centre on axis 2 (c2 = k, folded): θ2 is free
     if degenerate.any():
-        t2d = np.arctan2(x4, z) - np.arctan2(B, A)
-        t2 = np.where(degenerate, t2d, t2)
+        t2 = np.where(degenerate, 0.0 if th_ref is None else th_ref[:, 1], t2)
         c23 = np.where(degenerate, np.cos(t2 + t3), c23)
         s23 = np.where(degenerate, np.sin(t2 + t3), s23)
 
@@ -943,7 +944,10 @@ def _ik_single(c: _Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float)
             sphi = sp if sh == el else -sp
             phi = atan2(sphi, D)
             t3 = phi - psi3
-            t2 = axz - atan2(k * sphi, c2 + k * D)
+            if x * x + z * z > 1e-24:
+                t2 = axz - atan2(k * sphi, c2 + k * D)
+            else:  # wrist centre on axis 2 (c2 = k, folded): θ2 is free
+                t2 = 0.0 if q_ref is None else g1 * float(q_ref[1]) - o1
             t23 = t2 + t3
             c23, s23 = cos(t23), sin(t23)
             e02 = c23 * u02 - s23 * r22

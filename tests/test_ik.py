@@ -217,6 +217,23 @@ def test_arm_fully_stretched(robot, rng):
         assert sol.singular[slot, 1] and sol.singular[other, 1]
 
 
+def test_arm_fully_folded(robot, rng):
+    # φ = π: the forearm folded back onto the upper arm (often outside the joint range,
+    # but the closed form must still reproduce the pose).
+    p = robot.opw
+    for _ in range(10):
+        th = opw_theta(p, random_configurations(robot, 1, rng)[0])
+        th[2] = np.pi - math.atan2(p.a2, p.c3)
+        q = opw_q(p, th)
+        X = drake6r.fk(robot, q)
+        sol = ik(robot, X, q_ref=q)
+        assert_reproduces(robot, sol, X)
+        slot = int(np.argmin(np.where(sol.valid, joint_gap(np.nan_to_num(sol.q), q), np.inf)))
+        assert sol.singular[slot, 1] and sol.valid[slot ^ 1]
+        # (With c2 = √(a2² + c3²), e.g. the Stäubli, the centre is on axis 2 and θ2 comes from q_ref.)
+        assert joint_gap(sol.q[slot], q) < 1e-6
+
+
 def test_pose_just_outside_reach(robot, rng):
     p = robot.opw
     q = _stretched(robot, rng)
