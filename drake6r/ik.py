@@ -9,8 +9,9 @@ same branch::
 
     shoulder  0 front: the wrist centre lies ahead of axis 1 (arm-plane x > 0)
               1 back:  joint 1 turned half a turn, the arm reaching over backwards
-    elbow     0 up:    the elbow lies above the line from axis 2 to the wrist
-                       centre (φ = θ3 + atan2(a2, c3) > 0 in front, < 0 at the back)
+    elbow     0 up:    φ = θ3 + atan2(a2, c3) > 0 in front, < 0 at the back: the
+                       elbow above the line from axis 2 to the wrist centre
+                       (when the centre lies farther out than axis 2)
               1 down
     wrist     0 no flip: θ5 >= 0 (the OPW arm angle, before sign and offset)
               1 flip:    θ5 <= 0, with θ4 and θ6 turned by half a turn
