@@ -8,6 +8,11 @@ first used, so ``import drake6r`` stays light.
 import logging
 
 from drake6r.errors import Drake6rError, InputError, ModelError
+
+# ik is imported eagerly (numpy only, cheap): the function shares its name with
+# its module, and a lazy attribute would be replaced by the module the moment
+# anyone ran ``from drake6r.ik import ...``.
+from drake6r.ik import IKSolutions, ik
 from drake6r.kinematics import fk
 from drake6r.model_files import list_models, load_robot, robot_from_dict
 from drake6r.robot import DHTable, JointLimits, OPWParameters, Robot, Tool
@@ -19,14 +24,13 @@ logging.getLogger(__name__).addHandler(logging.NullHandler())
 _LAZY = {
     "build_plant": "drake6r.plant",
     "RobotPlant": "drake6r.plant",
-    "ik": "drake6r.ik",
-    "IKSolutions": "drake6r.ik",
     "drake_ik": "drake6r.numerical_ik",
 }
 
 __all__ = [
     "DHTable",
     "Drake6rError",
+    "IKSolutions",
     "InputError",
     "JointLimits",
     "ModelError",
@@ -34,6 +38,7 @@ __all__ = [
     "Robot",
     "Tool",
     "fk",
+    "ik",
     "list_models",
     "load_robot",
     "pose_from_xyz_rpy",
