@@ -91,7 +91,7 @@ def main(argv=None):
     n_single = 1_000 if args.quick else 5_000
     n_drake_seeded = 10 if args.quick else 50
     n_drake_multi, n_starts = (3, 8) if args.quick else (10, 8)
-    repeat = 2 if args.quick else 3
+    repeat = 2 if args.quick else 4
 
     robot = drake6r.load_robot(args.robot)
     rng = np.random.default_rng(args.seed)
@@ -103,65 +103,72 @@ def main(argv=None):
     print(f"CPython here: {_py_op_ns():.0f} ns per float multiply-add (a quiet desktop: ~10-20 ns)")
     rows = []
 
-    # Ours, batched (all 8 branches, each FK-checked inside ik()).
-    drake6r.ik(robot, X[:100])
-    t, sol = best_of(lambda: drake6r.ik(robot, X), repeat)
-    ours = t / n
-    n_ok, err = check(robot, X, np.where(sol.valid[..., None], sol.q, np.nan))
-    gap = np.abs(np.angle(np.exp(1j * (np.nan_to_num(sol.q) - q[:, None])))).max(-1)
-    found = np.any(sol.valid & (gap < 1e-7), axis=-1)
-    rows.append(("drake6r.ik batched (8 branches, FK-checked)", ours, n_ok.mean(), err,
-                 f"original found {found.mean():.0%}"))
-
-    # Ours, one pose per call.
+    # The compiled peers, built and warmed up; a missing one is reported and skipped.
     Xs = [X[i].copy() for i in range(n_single)]
-    drake6r.ik(robot, Xs[0])
+    contenders = {}
+    try:
+        er = eaik_robot(robot)
+        poses = [X[i] for i in range(n)]
+        er.calculate_IK_batched(poses[:100], 1)
+        contenders["eaik batch"] = lambda: er.calculate_IK_batched(poses, 1)
+        contenders["eaik single"] = lambda: [er.calculate_IK(x) for x in Xs]
+    except ImportError as exc:
+        rows.append(("EAIK", None, None, None, f"not installed ({exc})"))
+    try:
+        from scipy.spatial.transform import RigidTransform
+
+        pr = py_opw_robot(robot)
+        # py-opw-kinematics solves for the OPW end frame: hand it X_BE.
+        X_opw = X @ drake6r.transforms.invert_pose(robot.X_FT) @ robot.X_FE_opw
+        rt = RigidTransform.from_matrix(X_opw)
+        rts = [RigidTransform.from_matrix(v) for v in X_opw[:n_single]]
+        contenders["opw batch"] = lambda: pr.reach(rt, threads=1)
+        contenders["opw single"] = lambda: [pr.inverse(x) for x in rts]
+    except ImportError as exc:
+        rows.append(("py-opw-kinematics", None, None, None, f"not installed ({exc})"))
 
     def single():
         for x in Xs:
             drake6r.ik(robot, x)
 
-    t, _ = best_of(single, repeat)
-    rows.append(("drake6r.ik single pose (per call)", t / n_single, None, None, f"{n_single:,} calls"))
+    runs = {"ours batch": lambda: drake6r.ik(robot, X), "ours single": single, **contenders}
+    drake6r.ik(robot, X[:100])
+    drake6r.ik(robot, Xs[0])
+    # Interleaved rounds, best of each: the machine may be shared, and a busy
+    # moment should not favour whichever solver happened to run in a quiet one.
+    times = {k: np.inf for k in runs}
+    results = {}
+    for _ in range(repeat):
+        for k, fn in runs.items():
+            t0 = time.perf_counter()
+            results[k] = fn()
+            times[k] = min(times[k], time.perf_counter() - t0)
 
-    # EAIK, batched, one thread.
-    try:
-        er = eaik_robot(robot)
-        poses = [X[i] for i in range(n)]
-        er.calculate_IK_batched(poses[:100], 1)
-        t, res = best_of(lambda: er.calculate_IK_batched(poses, 1), repeat)
+    sol = results["ours batch"]
+    ours = times["ours batch"] / n
+    n_ok, err = check(robot, X, np.where(sol.valid[..., None], sol.q, np.nan))
+    gap = np.abs(np.angle(np.exp(1j * (np.nan_to_num(sol.q) - q[:, None])))).max(-1)
+    found = np.any(sol.valid & (gap < 1e-7), axis=-1)
+    rows.insert(0, ("drake6r.ik batched (8 branches, FK-checked)", ours, n_ok.mean(), err,
+                    f"original found {found.mean():.0%}"))
+    rows.insert(1, ("drake6r.ik single pose (per call)", times["ours single"] / n_single, None, None,
+                    f"{n_single:,} calls"))
+    if "eaik batch" in results:
         Q = np.full((n, 8, 6), np.nan)
-        for i, s in enumerate(res):
+        for i, s in enumerate(results["eaik batch"]):
             keep = ~np.asarray(s.is_LS, dtype=bool)
             Qi = np.asarray(s.Q)[keep][:8]
             Q[i, :len(Qi)] = Qi
         n_ok, err = check(robot, X, Q)
-        rows.append(("EAIK IK_batched, 1 thread (no FK check)", t / n, n_ok.mean(), err,
+        rows.append(("EAIK IK_batched, 1 thread (no FK check)", times["eaik batch"] / n, n_ok.mean(), err,
                      er.get_kinematic_family()))
-        t, _ = best_of(lambda: [er.calculate_IK(x) for x in Xs], repeat)
-        rows.append(("EAIK calculate_IK single pose", t / n_single, None, None, ""))
-    except ImportError as exc:
-        rows.append(("EAIK", None, None, None, f"not installed ({exc})"))
-
-    # py-opw-kinematics, all eight branches (Robot.reach), one thread.
-    try:
-        from scipy.spatial.transform import RigidTransform
-
-        pr = py_opw_robot(robot)
-        if robot.tool is not None or np.abs(robot.X_EF_opw - np.eye(4)).max() > 1e-12:
-            X_opw = X @ drake6r.transforms.invert_pose(robot.X_FT) @ robot.X_FE_opw
-        else:
-            X_opw = X
-        rt = RigidTransform.from_matrix(X_opw)
-        t, res = best_of(lambda: pr.reach(rt, threads=1), repeat)
-        n_ok, err = check(robot, X, res.joints)
-        rows.append(("py-opw-kinematics Robot.reach, 1 thread", t / n, n_ok.mean(), err, "8 branches"))
-        rts = [RigidTransform.from_matrix(v) for v in X_opw[:n_single]]
-        t, _ = best_of(lambda: [pr.inverse(x) for x in rts], 1)
-        rows.append(("py-opw-kinematics Robot.inverse single pose", t / n_single, None, None,
-                     "ranked solutions"))
-    except ImportError as exc:
-        rows.append(("py-opw-kinematics", None, None, None, f"not installed ({exc})"))
+        rows.append(("EAIK calculate_IK single pose", times["eaik single"] / n_single, None, None, ""))
+    if "opw batch" in results:
+        n_ok, err = check(robot, X, results["opw batch"].joints)
+        rows.append(("py-opw-kinematics Robot.reach, 1 thread", times["opw batch"] / n, n_ok.mean(), err,
+                     "8 branches"))
+        rows.append(("py-opw-kinematics Robot.inverse single pose", times["opw single"] / n_single, None,
+                     None, "ranked solutions"))
 
     # Drake numerical IK (SNOPT + Newton polish), seeded and multi-start, on fewer poses.
     from drake6r.numerical_ik import drake_ik
