@@ -43,8 +43,8 @@ go through a vectorized path, in chunks that stay in cache.
 
 from __future__ import annotations
 
-import dataclasses
 import math
+import struct
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -105,6 +105,10 @@ _SING_ARR = np.array(SINGULAR_TOL)
 # Shoulder row (0 front, 1 back) of each arm branch, and of each slot.
 _ARM_SHOULDER = np.array([0, 0, 1, 1])
 _SLOT_SHOULDER = np.array([0, 0, 1, 1, 0, 0, 1, 1])
+
+
+def _set_dict(obj, d):
+    object.__setattr__(obj, "__dict__", d)
 
 
 @dataclass(frozen=True)
@@ -181,10 +185,16 @@ class IKSolutions:
     labels = BRANCH_LABELS
 
     @classmethod
-    def _fast(cls, *values) -> IKSolutions:
-        """Construct from the field values in order, skipping the frozen-dataclass setattr cost."""
+    def _fast(cls, q, valid, within_limits, singularity_distance, position_error, rotation_error, status,
+              wrist_centre, q_ref, robot, position_tol, rotation_tol) -> IKSolutions:
+        """Construct without the frozen dataclass's per-field ``object.__setattr__`` (µs on one pose)."""
         obj = object.__new__(cls)
-        obj.__dict__.update(zip(_FIELD_NAMES, values, strict=True))
+        _set_dict(obj, {
+            "q": q, "valid": valid, "within_limits": within_limits,
+            "singularity_distance": singularity_distance, "position_error": position_error,
+            "rotation_error": rotation_error, "status": status, "wrist_centre": wrist_centre,
+            "q_ref": q_ref, "robot": robot, "position_tol": position_tol, "rotation_tol": rotation_tol,
+        })
         return obj
 
     # --- shape and indexing --------------------------------------------------
@@ -347,7 +357,8 @@ class IKSolutions:
         return f"IKSolutions(robot={self.robot.name!r}, shape={self.shape}, ok={n_ok}/{self.status.size})"
 
 
-_FIELD_NAMES = tuple(f.name for f in dataclasses.fields(IKSolutions))
+# The single-pose result: q (48), errors (16), distances (24), wrist centre (3), packed in one go.
+_PACK91 = struct.Struct("91d").pack
 
 
 # --- turns ------------------------------------------------------------------------
@@ -1068,7 +1079,7 @@ def _ik_single(c: _Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float)
                 status = STATUS_OK
                 break
             status = STATUS_OUTSIDE_LIMITS
-    floats = np.array(qs + err + dist + [Cx, Cy, Cz])
+    floats = np.frombuffer(bytearray(_PACK91(*qs, *err, *dist, Cx, Cy, Cz)))
     flags = np.array(valid + within)
     return IKSolutions._fast(
         floats[:48].reshape(8, 6), flags[:8], flags[8:], floats[64:88].reshape(8, 3), floats[48:56],

@@ -15,7 +15,7 @@ from hypothesis import strategies as st
 
 import drake6r
 from drake6r.errors import InputError, ModelError
-from drake6r.ik import BRANCH_LABELS, BRANCHES, SINGULAR_TOL, STATUS_NAMES, ik
+from drake6r.ik import BRANCH_LABELS, BRANCHES, SINGULAR_TOL, STATUS_NAMES, IKSolutions, ik
 from drake6r.opw import opw_q, opw_theta
 from drake6r.transforms import pose_error, rot_x, wrap_angle
 
@@ -84,6 +84,14 @@ def test_slots_keep_their_branch(robot, rng):
     phi = wrap_angle(th[..., 2] + math.atan2(p.a2, p.c3))
     up_sign = np.where(BRANCHES[:, 0] == 0, 1.0, -1.0) * np.where(BRANCHES[:, 1] == 0, 1.0, -1.0)
     assert np.all(np.where(ok, phi * up_sign, 1) >= -1e-9)
+
+
+def test_result_fields_are_complete(robot):
+    # Both construction paths (single pose, batch) fill every dataclass field.
+    names = {f.name for f in dataclasses.fields(IKSolutions)}
+    X = drake6r.fk(robot, np.zeros(6))
+    for sol in (ik(robot, X), ik(robot, X[None])):
+        assert set(vars(sol)) == names
 
 
 def test_labels():
