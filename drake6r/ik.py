@@ -420,7 +420,7 @@ def _wrap_into_limits(q, robot: Robot, wrap_joints):
 class _Consts:
     """Per-robot constants of the solver, as Python floats and small arrays."""
 
-    def __init__(self, robot: Robot):
+    def __init__(self, robot: Robot, frame: str):
         p = robot.opw
         if p is None:
             raise ModelError(
@@ -438,8 +438,9 @@ class _Consts:
         self.signs = np.array(p.sign_corrections, dtype=float)
         self.off = [float(v) for v in p.offsets]
         self.sgn = [float(v) for v in p.sign_corrections]
-        # X_BE = X_BT · X_TE, with X_TE = X_FT⁻¹ · X_FE.
-        X_TE = invert_pose(robot.X_FT) @ robot.X_FE_opw
+        # X_BE = X_BT · X_TE, with X_TE = X_FT⁻¹ · X_FE (T is the flange for frame="flange").
+        X_FT = robot.X_FT if frame == "tcp" else np.eye(4)
+        X_TE = invert_pose(X_FT) @ robot.X_FE_opw
         X_ET = invert_pose(X_TE)
         self.X_TE = X_TE
         self.R_TE = X_TE[:3, :3].copy()
@@ -463,16 +464,20 @@ class _Consts:
 
 
 _CONSTS: dict = {}
+_FRAMES = ("tcp", "flange")
 
 
-def _consts(robot: Robot) -> _Consts:
-    c = _CONSTS.get(id(robot))
+def _consts(robot: Robot, frame: str = "tcp") -> _Consts:
+    key = (id(robot), frame)
+    c = _CONSTS.get(key)
     if c is not None and c.robot is robot:
         return c
-    c = _Consts(robot)
+    if frame not in _FRAMES:
+        raise InputError(f"Expected frame to be one of {_FRAMES}, got {frame!r}")
+    c = _Consts(robot, frame)
     if len(_CONSTS) > 64:
         _CONSTS.clear()
-    _CONSTS[id(robot)] = c
+    _CONSTS[key] = c
     return c
 
 
@@ -1129,7 +1134,8 @@ def _limits_reason(one: IKSolutions, robot: Robot) -> str:
 # --- public entry point -------------------------------------------------------------------
 
 
-def ik(robot: Robot, X, q_ref=None, *, position_tol: float = 1e-9, rotation_tol: float = 1e-9) -> IKSolutions:
+def ik(robot: Robot, X, q_ref=None, *, frame: str = "tcp", position_tol: float = 1e-9,
+       rotation_tol: float = 1e-9) -> IKSolutions:
     """Every closed-form inverse kinematics solution of an OPW robot.
 
     Parameters
@@ -1137,14 +1143,17 @@ def ik(robot: Robot, X, q_ref=None, *, position_tol: float = 1e-9, rotation_tol:
     robot : Robot
         A robot of the ortho-parallel spherical-wrist family (``robot.opw`` set).
     X : array_like, shape (..., 4, 4)
-        TCP pose in the robot base frame, exactly as :func:`drake6r.fk` returns
-        it (the flange when the robot has no tool), metres.  The rotation block
-        must be orthonormal to within ``ROTATION_TOLERANCE`` (1e-6); deviations
-        above 1e-12 are projected onto the nearest rotation first.
+        TCP pose ``X_BT`` in the robot base frame B (not the world), exactly as
+        :func:`drake6r.fk` returns it (the flange when the robot has no tool),
+        metres.  The rotation block must be orthonormal to within
+        ``ROTATION_TOLERANCE`` (1e-6); deviations above 1e-12 are projected onto
+        the nearest rotation first.
     q_ref : array_like, shape (6,) or (..., 6), optional
         Reference configuration, rad: at a wrist singularity θ4 is taken from it
         and at a shoulder singularity θ1 (else 0); the default of
         :meth:`IKSolutions.nearest`.
+    frame : {"tcp", "flange"}
+        What ``X`` locates, as in :func:`drake6r.fk`.
     position_tol, rotation_tol : float
         FK residual (m, rad) under which a solution counts as valid.
 
@@ -1160,7 +1169,10 @@ def ik(robot: Robot, X, q_ref=None, *, position_tol: float = 1e-9, rotation_tol:
     InputError
         On a malformed pose or ``q_ref`` (shape, NaN/inf, not a rotation).
     """
-    c = _consts(robot)
+    c = _consts(robot, frame)
+    for name, tol in (("position_tol", position_tol), ("rotation_tol", rotation_tol)):
+        if not (isinstance(tol, (int, float)) and math.isfinite(tol) and tol > 0):
+            raise InputError(f"Expected {name} as a positive number, got {tol!r}")
     if q_ref is not None:
         q_ref = check_joints(q_ref, name="q_ref")
     if type(X) is np.ndarray and X.shape == (4, 4) and X.dtype == np.float64 and (

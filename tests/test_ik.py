@@ -436,6 +436,24 @@ def test_slightly_non_orthonormal_rotation_is_projected(robot):
     assert contains(sol, q, tol=1e-6)
 
 
+def test_flange_frame(hk6r, rng):
+    q = random_configurations(hk6r, 50, rng)
+    X_BF = drake6r.fk(hk6r, q, frame="flange")
+    sol = ik(hk6r, X_BF, frame="flange")
+    gap = np.where(sol.valid, joint_gap(np.nan_to_num(sol.q), q[:, None, :]), np.inf).min(axis=-1)
+    assert gap.max() < 1e-7
+    dp, dth = pose_error(drake6r.fk(hk6r, np.nan_to_num(sol.q), frame="flange"), X_BF[:, None])
+    assert dp[sol.valid].max() < 1e-9 and dth[sol.valid].max() < 1e-9
+    one = ik(hk6r, X_BF[0], frame="flange")
+    np.testing.assert_allclose(one.q, sol.q[0], atol=1e-12, equal_nan=True)
+    # A flange pose read as a TCP pose is another pose (the torch is 0.36 m long).
+    assert not contains(ik(hk6r, X_BF[0]), q[0], tol=1e-3)
+    with pytest.raises(InputError, match="frame"):
+        ik(hk6r, X_BF[0], frame="tool0")
+    with pytest.raises(InputError, match="position_tol"):
+        ik(hk6r, X_BF[0], position_tol=-1.0)
+
+
 def test_robot_without_opw_parameters(hk6r):
     not_opw = dataclasses.replace(hk6r, opw=None)
     with pytest.raises(ModelError, match="no closed-form IK"):
