@@ -111,7 +111,7 @@ def _job_scene(view, result, *, autoplay: bool = True) -> float:
     for k, (a, b) in enumerate(result.seams()):
         view.tube(f"seam_{k}", np.stack([a, b]), radius=0.006)
     p_trace = fk(result.robot, tr.q)[:, :3, 3]
-    view.tube("tcp_trace", _decimate(p_trace, 0.005), radius=0.002,
+    view.tube("tcp_trace", _decimate(p_trace, 0.002), radius=0.002,
               color=(0.10, 0.75, 0.30, 1.0))
     view.points("targets", np.array([m.X_goal[:3, 3] for m in result.moves]))
     return view.animate(tr.t, tr.q, autoplay=autoplay)

@@ -211,42 +211,39 @@ class RobotView:
         self.plant.set_positions(self._plant_context, q)
         self.visualizer.ForcedPublish(self.visualizer.GetMyContextFromRoot(self.context))
 
-    def tube(self, name: str, points, *, radius: float = 0.004, color=SEAM_COLOR) -> None:
-        """A polyline drawn as touching cylinders (and spheres at the joints).
+    def tube(self, name: str, points, *, radius: float = 0.004, color=SEAM_COLOR, sides: int = 12) -> None:
+        """A polyline drawn as a tube: one triangle mesh (WebGL lines are only 1 px wide).
 
         Parameters
         ----------
         name : str
             Scene path under ``/overlays``.
         points : array_like, shape (n, 3)
-            Vertices in the base frame, metres.
+            Vertices in the base frame, metres; repeated points are dropped.
         radius : float
             Tube radius in metres.
         color : tuple
             (r, g, b[, a]) in 0..1.
+        sides : int
+            Facets around the tube.
         """
-        from pydrake.geometry import Cylinder, Sphere
-        from pydrake.math import RigidTransform, RotationMatrix
-
-        from drake6r.geometry import cylinder_rotation
-
         p = self._to_world(_points(points, "points"))
-        rgba = _rgba(color)
+        if not (np.isfinite(radius) and radius > 0):
+            raise InputError(f"Expected a tube radius > 0 in metres, got {radius!r}")
+        keep = np.concatenate([[True], np.linalg.norm(np.diff(p, axis=0), axis=1) > 1e-9])
+        p = p[keep]
         path = f"/overlays/{name}"
         self.meshcat.Delete(path)
-        k = 0
-        for a, b in zip(p[:-1], p[1:], strict=True):
-            length = float(np.linalg.norm(b - a))
-            if length < 1e-6:
-                continue
-            X = RigidTransform(RotationMatrix(cylinder_rotation(b - a)), 0.5 * (a + b))
-            self.meshcat.SetObject(f"{path}/segment_{k}", Cylinder(radius, length), rgba)
-            self.meshcat.SetTransform(f"{path}/segment_{k}", X)
-            k += 1
-        # Spheres at the corners keep the tube closed where it bends.
-        for j, c in enumerate(p[[0, -1]] if k < 2 else p):
-            self.meshcat.SetObject(f"{path}/joint_{j}", Sphere(radius), rgba)
-            self.meshcat.SetTransform(f"{path}/joint_{j}", RigidTransform(c))
+        if len(p) < 2:
+            from pydrake.geometry import Sphere
+            from pydrake.math import RigidTransform
+
+            self.meshcat.SetObject(path, Sphere(radius), _rgba(color))
+            self.meshcat.SetTransform(path, RigidTransform(p[0]))
+            return
+        vertices, faces = tube_mesh(p, radius, sides)
+        self.meshcat.SetTriangleMesh(path, vertices.T.copy(order="F"),
+                                     faces.T.astype(np.int32).copy(order="F"), _rgba(color))
 
     def points(self, name: str, points, *, radius: float = 0.018, color=WAYPOINT_COLOR) -> None:
         """Spheres at ``points`` (n, 3) in the base frame, metres."""
@@ -442,6 +439,56 @@ def _reach(robot: Robot) -> float:
     else:
         size = float(np.sum(np.abs(robot.dh.a)) + np.sum(np.abs(robot.dh.d)))
     return max(size + float(np.linalg.norm(robot.X_FT[:3, 3])), 0.5)
+
+
+def tube_mesh(points: np.ndarray, radius: float, sides: int = 12) -> tuple[np.ndarray, np.ndarray]:
+    """Triangle mesh of a tube around a polyline, with end caps.
+
+    Rings of ``sides`` vertices sit at every point, perpendicular to the
+    mean of the neighbouring segment directions, their orientation carried
+    along by parallel transport so the tube does not twist.
+
+    Parameters
+    ----------
+    points : ndarray, shape (n, 3)
+        n ≥ 2 distinct consecutive points, m.
+    radius : float
+        m.
+    sides : int
+
+    Returns
+    -------
+    vertices : ndarray, shape (n * sides + 2, 3)
+    faces : ndarray of int, shape (2 * (n - 1) * sides + 2 * sides, 3)
+    """
+    from drake6r.geometry import cylinder_rotation
+
+    n = len(points)
+    seg = np.diff(points, axis=0)
+    seg /= np.linalg.norm(seg, axis=1, keepdims=True)
+    tangents = np.vstack([seg[:1], seg[:-1] + seg[1:], seg[-1:]])
+    tangents /= np.maximum(np.linalg.norm(tangents, axis=1, keepdims=True), 1e-12)
+    angles = 2 * np.pi * np.arange(sides) / sides
+    u = cylinder_rotation(tangents[0])[:, 0]
+    rings = []
+    for i in range(n):
+        t = tangents[i]
+        u = u - (u @ t) * t  # parallel transport of the ring's reference direction
+        u /= np.linalg.norm(u)
+        w = np.cross(t, u)
+        rings.append(points[i] + radius * (np.outer(np.cos(angles), u) + np.outer(np.sin(angles), w)))
+    vertices = np.vstack(rings + [points[:1], points[-1:]])
+    k = np.arange(sides)
+    faces = []
+    for i in range(n - 1):
+        a, b = i * sides + k, i * sides + (k + 1) % sides
+        c, d = a + sides, b + sides
+        faces += [np.column_stack([a, b, d]), np.column_stack([a, d, c])]
+    start, end = n * sides, n * sides + 1
+    faces.append(np.column_stack([np.full(sides, start), (k + 1) % sides, k]))
+    last = (n - 1) * sides
+    faces.append(np.column_stack([np.full(sides, end), last + k, last + (k + 1) % sides]))
+    return vertices, np.vstack(faces)
 
 
 def format_pose(X) -> tuple[str, str]:

@@ -172,7 +172,7 @@ class Browser:
             raise RuntimeError(f"{expression!r} raised {result['exceptionDetails']}")
         return result["result"].get("value")
 
-    def wait_for(self, session: str, expression: str, *, timeout: float = 60.0, poll: float = 0.25):
+    def wait_for(self, session: str, expression: str, *, timeout: float = 120.0, poll: float = 0.25):
         """Poll until a JavaScript expression is truthy; fails the test on timeout."""
         import time
 

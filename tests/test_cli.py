@@ -185,3 +185,25 @@ def test_show_runs_for_its_duration_and_reads_out_the_tcp():
     line = next(li for li in out.stdout.splitlines() if li.startswith("TCP "))
     assert f"{X[0, 3] * 1000:.2f}" in line and f"{X[2, 3] * 1000:.2f}" in line
     assert "final q (deg): 0.000 20.000 100.000 0.000 60.000 0.000" in out.stdout
+
+
+def test_fk_and_ik_write_html_scenes(tmp_path):
+    out = run("fk", "hk6r", 0, 20, 100, 0, 60, 0, "--html", tmp_path / "fk.html")
+    assert out.returncode == 0, out.stderr
+    assert f"wrote {tmp_path / 'fk.html'}" in out.stdout
+    out = run("ik", "hk6r", 1000, 0, 300, 180, -20, 0, "--html", tmp_path / "ik.html",
+              "--meshcat", "--duration", 0.2)
+    assert out.returncode == 0, out.stderr
+    assert "Meshcat: http://localhost:" in out.stdout and "Meshcat stopped" in out.stdout
+    for name in ("fk.html", "ik.html"):
+        assert (tmp_path / name).read_text().lstrip().startswith("<!DOCTYPE html>")
+    # The IK scene carries a ghost arm per extra solution: it is larger than the single robot.
+    assert (tmp_path / "ik.html").stat().st_size > (tmp_path / "fk.html").stat().st_size + 5_000
+
+
+def test_plan_time_outside_the_plan_is_bad_input(tmp_path):
+    job = tmp_path / "job.yaml"
+    job.write_text(SMALL_JOB)
+    out = run("plan", job, "--meshcat", "--time", 1e6, "--duration", 0)
+    assert out.returncode == 2
+    assert "--time: expected a time in [0" in out.stderr

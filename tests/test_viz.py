@@ -55,8 +55,7 @@ def test_robot_and_overlays_are_in_the_scene(view, hk6r):
     p = drake6r.fk(hk6r, np.radians([[0, 20, 100, 0, 60, 0], [20, 20, 100, 0, 60, 0],
                                      [20, 30, 90, 0, 60, 0]]))[:, :3, 3]
     view.tube("seam", p)
-    assert m.HasPath("/overlays/seam/segment_0") and m.HasPath("/overlays/seam/segment_1")
-    assert not m.HasPath("/overlays/seam/segment_2")
+    assert m.HasPath("/overlays/seam")
     view.points("targets", p)
     assert all(m.HasPath(f"/overlays/targets/{j}") for j in range(3))
     path = view.ghost(np.radians([30, 10, 60, 0, 45, 0]))
@@ -122,3 +121,25 @@ def test_save_html_writes_the_scene(view, tmp_path):
     text = path.read_text()
     assert text.startswith("<!DOCTYPE html>") and "a.seek(t)" in text
     assert len(text) > 1_000_000  # meshcat.js is inlined: the file opens offline
+
+
+def test_tube_mesh_surrounds_the_polyline_at_its_radius():
+    from drake6r.viz import tube_mesh
+
+    rng = np.random.default_rng(5)
+    points = np.cumsum(rng.normal(size=(7, 3)), axis=0)
+    radius, sides = 0.05, 10
+    vertices, faces = tube_mesh(points, radius, sides)
+    assert vertices.shape == (7 * sides + 2, 3)
+    assert faces.shape == (2 * 6 * sides + 2 * sides, 3)
+    assert faces.min() == 0 and faces.max() == len(vertices) - 1
+    rings = vertices[:-2].reshape(7, sides, 3)
+    # Every ring is centred on its point, at the radius, in a plane normal to the tube's tangent.
+    np.testing.assert_allclose(rings.mean(axis=1), points, atol=1e-12)
+    np.testing.assert_allclose(np.linalg.norm(rings - points[:, None], axis=2), radius, rtol=1e-12)
+    direction = points[-1] - points[-2]
+    np.testing.assert_allclose((rings[-1] - points[-1]) @ direction, 0.0, atol=1e-12)
+    # The faces close the tube: every edge is shared by exactly two triangles.
+    edges = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
+    _, counts = np.unique(edges, axis=0, return_counts=True)
+    assert np.all(counts == 2)
