@@ -1,5 +1,9 @@
 """Headless-Chromium screenshots of Meshcat pages, and pixel tests on them.
 
+Chromium runs with the flags of DESIGN.md and is driven over the DevTools
+protocol on a pipe (:class:`Browser`), so one launch can open several pages,
+wait for Meshcat's scene, pause its animation at chosen times and capture.
+
 Browser tests skip with a reason when ``chromium`` is missing on a developer
 machine, and fail when the environment variable ``CI`` is set (``.ci/run``
 installs Chromium with ``make browser``).
@@ -46,28 +50,13 @@ def chromium() -> str:
     pytest.skip(reason)
 
 
-def screenshot(url: str, png: Path, *, budget_ms: int = 10000, timeout: float = 120.0) -> np.ndarray:
-    """Open ``url`` in headless Chromium and return the screenshot as (H, W, 3) uint8."""
-    from matplotlib.image import imread
-
-    exe = chromium()
-    png = Path(png)
-    with tempfile.TemporaryDirectory(prefix="drake6r-chromium-") as profile:
-        cmd = [exe, *_FLAGS, f"--user-data-dir={profile}", f"--virtual-time-budget={budget_ms}",
-               f"--screenshot={png}", url]
-        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
-    assert png.exists(), f"Chromium wrote no screenshot (exit {proc.returncode}): {proc.stderr[-2000:]}"
-    image = imread(png)
-    if image.dtype != np.uint8:
-        image = np.round(image * 255).astype(np.uint8)
-    return image[..., :3]
-
-
-def robot_mask(image: np.ndarray, *, rgb=LINK_RGB, tol: float = 0.35) -> np.ndarray:
-    """Pixels of the arm's orange, in any shading: same hue, not grey, not dark.
+def robot_mask(image: np.ndarray, *, rgb=LINK_RGB, tol: float = 0.2) -> np.ndarray:
+    """Pixels of the arm's orange links, in any shading: same hue, not grey, not dark.
 
     Lighting scales the colour, so pixels are compared by direction in RGB
-    (chromaticity) with a minimum saturation, not by exact value.
+    (chromaticity, within ``tol`` rad) with a minimum saturation, not by exact
+    value.  At 0.2 rad the torch's brass (0.26 rad away) and the yellow
+    waypoints (0.28 rad) do not count: only the links do.
     """
     img = image.astype(float)
     norm = np.linalg.norm(img, axis=-1)

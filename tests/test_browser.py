@@ -206,3 +206,17 @@ def test_missing_chromium_skips_locally_and_fails_under_ci(monkeypatch):
     monkeypatch.setenv("CI", "true")
     with pytest.raises(pytest.fail.Exception, match="CI is set"):
         browser_util.chromium()
+
+
+def test_robot_mask_sees_link_orange_in_any_shading_only():
+    from drake6r.plant import BASE_COLOR, HOUSING_COLOR, LINK_COLOR, TIP_COLOR, TOOL_COLOR
+    from drake6r.viz import SEAM_COLOR, TRACE_COLOR, WAYPOINT_COLOR
+
+    def pixels(color, shades=(0.45, 0.7, 1.0)):
+        rgb = np.asarray(color[:3]) * 255
+        return np.clip(np.array([[rgb * s for s in shades]]), 0, 255).astype(np.uint8)
+
+    assert robot_mask(pixels(LINK_COLOR)).all()
+    for other in (BASE_COLOR, HOUSING_COLOR, TOOL_COLOR, TIP_COLOR, SEAM_COLOR, TRACE_COLOR, WAYPOINT_COLOR,
+                  (0.95, 0.95, 1.0), (0.32, 0.32, 0.35)):  # and Meshcat's background gradient
+        assert not robot_mask(pixels(other)).any(), other
