@@ -192,17 +192,21 @@ def main(argv=None):
                  f"{sum(r.n_converged for r in multi)}/{n_drake_multi * n_starts} starts, SNOPT is_success() "
                  f"{sum(r.n_drake_success for r in multi)}"))
 
+    ours_single = times["ours single"] / n_single
     print()
     print(f"{'solver':<50} {'per pose':>12} {'vs ours':>9} {'sol/pose':>9} {'max err':>9}  note")
     for name, t, count, err, note in rows:
         if t is None:
             print(f"{name:<50} {'-':>12} {'':>9} {'':>9} {'':>9}  {note}")
             continue
-        ratio = t / ours
+        # Batch rows against our batch, one-pose rows (and Drake) against our single-pose call.
+        ratio = t / (ours if ("batch" in name or "reach" in name) else ours_single)
         cnt = "" if count is None else f"{count:.2f}"
         e = "" if err is None else f"{err:.1e}"
         print(f"{name:<50} {_fmt(t):>12} {ratio:>8.1f}x {cnt:>9} {e:>9}  {note}")
     print()
+    print("vs ours: time over ours, batched rows against drake6r.ik batched, the rest against the "
+          "drake6r.ik single-pose call (> 1: ours is faster).")
     print("sol/pose: solutions that reproduce the pose to 1e-9 m / rad by drake6r.fk (EAIK: non-LS ones; "
           "Drake seeded: success rate; multi-start: distinct solutions in the limits).")
 
