@@ -237,3 +237,38 @@ def test_ptp_pose_target_lands_on_the_pose(tmp_path):
     assert result.ok, result.reason
     X_end = drake6r.fk(result.robot, result.trajectory.q[-1])
     np.testing.assert_allclose(X_end, X, atol=1e-6)
+
+
+@pytest.mark.parametrize("path", sorted((ROOT / "examples" / "jobs").glob("*.yaml")), ids=lambda p: p.stem)
+def test_every_example_job_plans(path):
+    result = run_job(load_job(path))
+    assert result.ok, result.reason
+    assert np.all(np.abs(result.trajectory.qd) <= result.robot.limits.velocity * (1 + 1e-3))
+
+
+def test_branch_label_picks_that_ik_branch():
+    from drake6r.ik import BRANCH_LABELS, ik
+
+    job = load_job(ROOT / "examples" / "jobs" / "pick_and_place.yaml")
+    result = run_job(job, with_torques=False)
+    move = result.moves[0]
+    slot = BRANCH_LABELS.index(job.moves[0].branch)
+    sol = ik(job.robot, move.X_goal)
+    q_end = move.path.q_end
+    assert sol.feasible[slot]
+    # The move ends on that branch (up to whole turns of the joints).
+    np.testing.assert_allclose(np.cos(q_end), np.cos(sol.q[slot]), atol=1e-7)
+    np.testing.assert_allclose(np.sin(q_end), np.sin(sol.q[slot]), atol=1e-7)
+    # Torque-limited: the report says how much of the effort limits is used.
+    full = run_job(job)
+    assert all(m.report.peak_torque is not None and np.max(m.report.peak_torque) <= 1.0 + 1e-3
+               for m in full.moves)
+
+
+def test_robot_model_file_relative_to_the_job(tmp_path):
+    from drake6r.model_files import resolve_model_path
+
+    (tmp_path / "cells").mkdir()
+    (tmp_path / "cells" / "my_arm.yaml").write_text(resolve_model_path("hk6r").read_text())
+    path = write(tmp_path / "cells", MINIMAL.replace("robot: hk6r", "robot: my_arm.yaml"))
+    assert load_job(path).robot.name == "hk6r"
