@@ -394,26 +394,6 @@ def _shift_towards(q, ref, robot: Robot):
     return np.where(ok, shifted, q)
 
 
-def _wrap_into_limits(q, robot: Robot, wrap_joints):
-    """Wrap ``q`` (..., 6) to [-π, π) in place, then shift into the range where a turn fits."""
-    q += _PI
-    np.remainder(q, _TWO_PI, out=q)
-    q -= _PI
-    # Tolerant limits: a value a rounding error past -π may wrap to +π, and back.
-    lo, hi = robot.q_lower - LIMIT_TOL, robot.q_upper + LIMIT_TOL
-    for j in wrap_joints:
-        col = q[..., j]
-        with np.errstate(invalid="ignore"):
-            k = np.ceil((lo[j] - col) / _TWO_PI)
-            k = np.where(k < 0.0, 0.0, k)  # the wrapped value never needs a negative turn to go up
-            down = col > hi[j]
-            k = np.where(down, np.floor((hi[j] - col) / _TWO_PI), k)
-            shifted = col + _TWO_PI * k
-            fits = (shifted >= lo[j]) & (shifted <= hi[j])
-        q[..., j] = np.where(fits, shifted, col)
-    return q
-
-
 # --- robot constants ----------------------------------------------------------------
 
 
@@ -442,9 +422,7 @@ class _Consts:
         X_FT = robot.X_FT if frame == "tcp" else np.eye(4)
         X_TE = invert_pose(X_FT) @ robot.X_FE_opw
         X_ET = invert_pose(X_TE)
-        self.X_TE = X_TE
         self.R_TE = X_TE[:3, :3].copy()
-        self.p_TE = X_TE[:3, 3].copy()
         self.identity_TE = bool(np.abs(X_TE - np.eye(4)).max() < 1e-15)
         # The TCP seen from the wrist centre, in the end frame E: p_T = C + R_BE · w.
         self.w = X_ET[:3, 3] + np.array([0.0, 0.0, p.c4])
@@ -848,7 +826,6 @@ def _ik_batch(c: _Consts, X: np.ndarray, q_ref, pos_tol, rot_tol) -> IKSolutions
 # --- the scalar solver (one pose) ---------------------------------------------------------
 
 _NAN = math.nan
-_SING_SH, _SING_EL, _SING_WR = SINGULAR_TOL
 
 
 def _fit(v: float, j: int, c: _Consts):
