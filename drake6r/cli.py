@@ -199,10 +199,11 @@ def cmd_show(args) -> int:
     print(f"Meshcat: {view.url}  (joint sliders; Stop jogging, Escape or Ctrl-C to end)", flush=True)
     _stop_on_sigterm()
     try:
-        q_end = view.jog(timeout=args.duration, q=q)
-        print("final q (deg): " + " ".join(f"{v:.3f}" for v in np.degrees(q_end)))
+        view.jog(timeout=args.duration, q=q)
     except KeyboardInterrupt:
         pass
+    if view.jog_q is not None:
+        print("final q (deg): " + " ".join(f"{v:.3f}" for v in np.degrees(view.jog_q) + 0.0))
     print("Meshcat stopped", flush=True)
     return EXIT_OK
 
@@ -322,7 +323,10 @@ def build_parser() -> argparse.ArgumentParser:
     _meshcat_options(p)
     p.set_defaults(func=cmd_ik)
 
-    p = sub.add_parser("show", help="the robot in Meshcat with joint sliders and a live TCP read-out")
+    p = sub.add_parser("show", help="the robot in Meshcat with joint sliders and a live TCP read-out",
+                       description="Jog the robot in Meshcat (localhost): a slider per joint (rad, 0.1 deg "
+                                   "steps), keys Q W E R T Y / A S D F G H move joints 1-6 up / down, and "
+                                   "the TCP pose (mm, deg) is read out in the control panel and printed.")
     p.add_argument("robot", help="model name or path to a model YAML file")
     p.add_argument("--q", nargs="+", type=float, default=None, metavar="DEG",
                    help="initial joint values, degrees")

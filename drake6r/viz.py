@@ -42,6 +42,9 @@ SEAM_COLOR = (0.10, 0.45, 0.95, 0.85)
 TRACE_COLOR = (0.10, 0.75, 0.30, 1.0)
 WAYPOINT_COLOR = (0.95, 0.85, 0.10, 1.0)
 GHOST_ALPHA = 0.35
+#: Keyboard jog keys (JavaScript key codes) of joints 1..6 in the live jog view.
+JOG_KEYS_UP = ("KeyQ", "KeyW", "KeyE", "KeyR", "KeyT", "KeyY")
+JOG_KEYS_DOWN = ("KeyA", "KeyS", "KeyD", "KeyF", "KeyG", "KeyH")
 
 # Injected into the exported HTML: ``?t=SECONDS`` opens the animation paused at that time.
 _SEEK_SCRIPT = """
@@ -186,6 +189,8 @@ class RobotView:
         self.context = self.diagram.CreateDefaultContext()
         self._plant_context = self.plant.plant.GetMyMutableContextFromRoot(self.context)
         self._ghosts = 0
+        #: The configuration the jog view last showed, rad (None before jogging).
+        self.jog_q: np.ndarray | None = None
         self._set_camera()
 
     # -- scene ---------------------------------------------------------------
@@ -376,7 +381,10 @@ class RobotView:
         from pydrake.multibody.meshcat import JointSliders
 
         # A 0.1 deg step: whole tenths of a degree (as typed on the command line) stay exact.
-        sliders = builder.AddSystem(JointSliders(self.meshcat, self.plant.plant, step=np.radians(0.1)))
+        # Keys jog the joints like the paper's jog buttons: Q W E R T Y up, A S D F G H down.
+        sliders = builder.AddSystem(JointSliders(
+            self.meshcat, self.plant.plant, step=np.radians(0.1),
+            increment_keycodes=list(JOG_KEYS_UP), decrement_keycodes=list(JOG_KEYS_DOWN)))
         readout = builder.AddSystem(_tcp_readout(self.robot, self.meshcat, on_tcp_pose))
         builder.Connect(self.plant.plant.get_state_output_port(self.plant.model_instance),
                         readout.get_input_port())
@@ -420,7 +428,7 @@ class RobotView:
                 if last is None or not np.array_equal(q_now, last):
                     self.plant.set_positions(self._plant_context, q_now)
                     self.diagram.ForcedPublish(self.context)
-                    last = q_now
+                    last = self.jog_q = q_now
                 if self.meshcat.GetButtonClicks(stop) > 0:
                     break
                 if deadline is not None and time.monotonic() >= deadline:

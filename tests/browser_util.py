@@ -142,6 +142,10 @@ class Browser:
                     raise RuntimeError("Chromium closed the DevTools pipe")
                 self._buffer += chunk
 
+    def send(self, session: str, method: str, params: dict | None = None) -> dict:
+        """A DevTools command to a page, e.g. ``Input.dispatchKeyEvent``."""
+        return self._send(method, params, session)
+
     def open(self, url: str) -> str:
         """Open ``url`` in a new page; returns the page's session id."""
         target = self._send("Target.createTarget", {"url": "about:blank"})["targetId"]

@@ -126,7 +126,8 @@ class LiveCommand:
                                      stderr=subprocess.STDOUT, text=True, env=env)
         self.lines: queue.Queue[str] = queue.Queue()
         self.output: list[str] = []
-        threading.Thread(target=self._pump, daemon=True).start()
+        self._pump_thread = threading.Thread(target=self._pump, daemon=True)
+        self._pump_thread.start()
 
     def _pump(self):
         for line in self.proc.stdout:
@@ -149,10 +150,14 @@ class LiveCommand:
         if self.proc.poll() is None:
             self.proc.send_signal(signal.SIGTERM)
         try:
-            return self.proc.wait(timeout=30)
+            code = self.proc.wait(timeout=30)
         except subprocess.TimeoutExpired:
             self.proc.kill()
-            return self.proc.wait()
+            code = self.proc.wait()
+        self._pump_thread.join(timeout=10)
+        while not self.lines.empty():
+            self.output.append(self.lines.get())
+        return code
 
 
 def test_live_plan_page_shows_the_robot_and_it_moves(tmp_path, browser):
@@ -185,15 +190,25 @@ def test_live_show_page_shows_the_robot_and_its_tcp(tmp_path, browser):
         text = browser.evaluate(page, "document.body.innerText")
         browser.evaluate(page, "new Promise(r => requestAnimationFrame(() => requestAnimationFrame(r)))")
         image = browser.screenshot(page, tmp_path / "show.png")
+        # Jog like the paper's buttons: joint 1 up ten steps of 0.1 deg with the Q key.
+        robot = drake6r.load_robot("hk6r")
+        p_jog = drake6r.fk(robot, np.radians(np.add(q_deg, [1.0, 0, 0, 0, 0, 0])))[:3, 3] * 1000
+        expect = f"TCP {p_jog[0]:.1f}, {p_jog[1]:.1f}, {p_jog[2]:.1f} mm"
+        for _ in range(10):
+            for kind in ("keyDown", "keyUp"):
+                browser.send(page, "Input.dispatchKeyEvent",
+                             {"type": kind, "code": "KeyQ", "key": "q", "windowsVirtualKeyCode": 81})
+        browser.wait_for(page, f"document.body.innerText.includes({expect!r})", timeout=60)
     finally:
         code = live.stop()
     assert code == 0, "".join(live.output)
     assert_robot_visible(image)
-    X = drake6r.fk(drake6r.load_robot("hk6r"), np.radians(q_deg))
+    X = drake6r.fk(robot, np.radians(q_deg))
     p = X[:3, 3] * 1000
     assert f"TCP {p[0]:.1f}, {p[1]:.1f}, {p[2]:.1f} mm" in text, text
     for j in range(1, 7):
         assert f"joint_{j}" in text
+    assert "final q (deg): 31.000 10.000 90.000 0.000 60.000 0.000" in "".join(live.output)
 
 
 def test_missing_chromium_skips_locally_and_fails_under_ci(monkeypatch):
