@@ -152,6 +152,11 @@ class RobotView:
         Port for a new server.
     frames_per_second : float
         Frame rate of recorded animations.
+    sliders : bool
+        Add Drake's ``JointSliders`` (and keyboard jog keys) and a TCP pose
+        read-out, for :meth:`jog`.
+    on_tcp_pose : callable, optional
+        Called with ``X_BT`` (4, 4) whenever the jogged TCP pose changes.
 
     Attributes
     ----------
