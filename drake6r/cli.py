@@ -103,16 +103,26 @@ def _decimate(points: np.ndarray, spacing: float) -> np.ndarray:
     return points[keep]
 
 
-def _job_scene(view, result, *, autoplay: bool = True) -> float:
-    """Seams, TCP trace, targets and the animation of a planned job; returns the duration (s)."""
+PLANNED_TRACE_COLOR = (0.10, 0.75, 0.30, 1.0)
+SIMULATED_TRACE_COLOR = (0.85, 0.20, 0.75, 1.0)
+
+
+def _job_scene(view, result, *, autoplay: bool = True, sim=None, exaggerate: float = 1.0) -> float:
+    """Seams, TCP traces, targets and the animation of a planned job; returns the duration (s).
+
+    With a simulation ``sim`` its TCP trace is drawn beside the planned one,
+    its deviation from the plan scaled by ``exaggerate``.
+    """
     from drake6r.kinematics import fk
 
     tr = result.trajectory
     for k, (a, b) in enumerate(result.seams()):
         view.tube(f"seam_{k}", np.stack([a, b]), radius=0.006)
     p_trace = fk(result.robot, tr.q)[:, :3, 3]
-    view.tube("tcp_trace", _decimate(p_trace, 0.002), radius=0.002,
-              color=(0.10, 0.75, 0.30, 1.0))
+    view.tube("tcp_trace", _decimate(p_trace, 0.002), radius=0.002, color=PLANNED_TRACE_COLOR)
+    if sim is not None:
+        view.tube("tcp_simulated", sim.tcp_trace(spacing=0.002, exaggerate=exaggerate), radius=0.002,
+                  color=SIMULATED_TRACE_COLOR)
     view.points("targets", np.array([m.X_goal[:3, 3] for m in result.moves]))
     return view.animate(tr.t, tr.q, autoplay=autoplay)
 
@@ -222,7 +232,7 @@ def _plan(job_path, args) -> int:
         from drake6r.errors import InputError
 
         raise InputError(f"--time: expected a time in [{tr.t0:g}, {tr.tf:g}] s, got {args.time:g}")
-    # (issue 6) --simulate hooks in here: simulate the planned result and print its accuracy table.
+    sim = _simulate(result, args) if getattr(args, "simulate", False) else None
     if args.csv:
         Path(args.csv).parent.mkdir(parents=True, exist_ok=True)
         result.trajectory.to_csv(args.csv, joint_names=result.robot.joint_names)
@@ -232,9 +242,15 @@ def _plan(job_path, args) -> int:
 
         for p in save_plots(result, args.plots):
             print(f"wrote {p}")
+        if sim is not None:
+            from planners.accuracy import plot_accuracy
+
+            for p in plot_accuracy(sim, args.plots):
+                print(f"wrote {p}")
     if args.html or args.meshcat:
         view = _view(result.robot, args)
-        duration = _job_scene(view, result)
+        scene = {"sim": sim, "exaggerate": getattr(args, "exaggerate", 1.0)}
+        duration = _job_scene(view, result, **scene)
         if args.html:
             path = view.save_html(args.html)
             print(f"wrote {path} ({duration:.1f} s animation; open it offline in a browser, "
@@ -243,10 +259,44 @@ def _plan(job_path, args) -> int:
             tr = result.trajectory
             if args.time is not None:
                 # Open paused at --time: no autoplay, the robot where the plan is then.
-                _job_scene(view, result, autoplay=False)
+                _job_scene(view, result, autoplay=False, **scene)
                 view.show(tr.at(args.time)[0])
             _serve(view, args, trajectory=tr)
     return EXIT_OK
+
+
+def _simulate(result, args):
+    """Simulate a planned job on the robot's dynamics and print the accuracy table."""
+    import planners
+    from drake6r.errors import InputError
+    from planners.accuracy import format_accuracy_table, seams_from
+
+    for name in ("control_rate", "payload_factor", "exaggerate"):
+        value = getattr(args, name)
+        if not (np.isfinite(value) and value > 0):
+            raise InputError(f"--{name.replace('_', '-')}: expected a positive number, got {value:g}")
+    sim = planners.simulate(result.robot, result.trajectory, seams=seams_from(result),
+                            controller=args.controller, control_period=1.0 / args.control_rate,
+                            payload_factor=args.payload_factor)
+    print()
+    print(format_accuracy_table(sim.accuracy))
+    print(f"simulated {sim.t[-1] - sim.t[0]:.1f} s of motion in {sim.wall_time:.1f} s "
+          f"({args.controller} controller at {args.control_rate:g} Hz, payload x{args.payload_factor:g})")
+    if not sim.ok:
+        print(f"warning: {sim.reason}", file=sys.stderr)
+    return sim
+
+
+def _simulation_options(p):
+    p.add_argument("--simulate", action="store_true",
+                   help="simulate the plan on the robot's dynamics (Drake) and print the accuracy table")
+    p.add_argument("--controller", choices=("inverse_dynamics", "pid"), default="inverse_dynamics",
+                   help="joint controller of the simulation (default inverse_dynamics)")
+    p.add_argument("--control-rate", type=float, default=1000.0, help="controller rate, Hz (default 1000)")
+    p.add_argument("--payload-factor", type=float, default=1.0,
+                   help="simulated tool mass over the modelled one, e.g. 1.2 for a 20 %% error")
+    p.add_argument("--exaggerate", type=float, default=1.0,
+                   help="scale the simulated trace's deviation from the plan in the 3-D view, e.g. 100")
 
 
 def cmd_plan(args) -> int:
@@ -298,6 +348,7 @@ def build_parser() -> argparse.ArgumentParser:
     _meshcat_options(p)
     p.add_argument("--time", type=float, default=None, metavar="SECONDS",
                    help="with --meshcat: open the live view paused at this time of the plan")
+    _simulation_options(p)
     p.set_defaults(func=cmd_plan)
 
     p = sub.add_parser("fk", help="forward kinematics: pose and roll/pitch/yaw of a configuration")
@@ -335,6 +386,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("demo", help="the main job: plan the welding job, write out/replay.html and plots")
     p.add_argument("--out", default="out", help="output folder (default: out)")
+    _simulation_options(p)
     p.set_defaults(func=cmd_demo, meshcat=False, port=None, duration=None, time=None)
     return parser
 

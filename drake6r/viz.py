@@ -24,14 +24,13 @@ them) and drawn in the world frame W through ``robot.X_WB``.
 from __future__ import annotations
 
 import logging
-import os
-import tempfile
 from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 
 from drake6r.errors import InputError
+from drake6r.files import write_text_atomic
 from drake6r.robot import Robot
 from drake6r.transforms import check_joints
 
@@ -111,33 +110,6 @@ def _points(points, name: str) -> np.ndarray:
     if not np.all(np.isfinite(p)):
         raise InputError(f"Expected finite {name}, got NaN or inf")
     return p
-
-
-def write_text_atomic(path, text: str) -> Path:
-    """Write ``text`` to ``path`` through a temporary file and a rename.
-
-    A reader never sees a half-written file, and a failure leaves no partial
-    output behind.
-    """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-        os.chmod(tmp, _file_mode())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
-
-
-def _file_mode() -> int:
-    # mkstemp creates 0600 files; an output file gets the usual permissions under the umask.
-    umask = os.umask(0)
-    os.umask(umask)
-    return 0o666 & ~umask
 
 
 class RobotView:

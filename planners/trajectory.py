@@ -22,8 +22,6 @@ resampled trajectory still interpolates exactly.
 
 from __future__ import annotations
 
-import os
-import tempfile
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -239,18 +237,11 @@ class Trajectory:
             header += [f"{n}_Nm" for n in names]
             cols.append(self.tau)
         data = np.hstack(cols)
-        path = os.fspath(path)
-        directory = os.path.dirname(os.path.abspath(path))
-        fd, tmp = tempfile.mkstemp(prefix=".traj-", suffix=".csv", dir=directory)
-        try:
-            with os.fdopen(fd, "w", newline="") as f:
-                f.write(",".join(header) + "\n")
-                np.savetxt(f, data, delimiter=",", fmt="%.10g")
-            os.replace(tmp, path)
-        except BaseException:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-            raise
+        from drake6r.files import atomic_path
+
+        with atomic_path(path, suffix=".csv") as tmp, open(tmp, "w", newline="") as f:
+            f.write(",".join(header) + "\n")
+            np.savetxt(f, data, delimiter=",", fmt="%.10g")
 
     @staticmethod
     def from_csv(path) -> Trajectory:

@@ -92,6 +92,41 @@ def replay(tmp_path_factory):
     return html
 
 
+def trace_masks(image: np.ndarray):
+    """Pixels of the planned (green) and simulated (magenta) TCP traces, in any shading."""
+    r, g, b = (image[..., k].astype(float) for k in range(3))
+    magenta = (r > 120) & (b > 100) & (g < 0.7 * np.minimum(r, b))
+    green = (g > 100) & (g > 1.4 * r) & (g > 1.2 * b)
+    return green, magenta
+
+
+@pytest.fixture(scope="module")
+def simulated_replay(tmp_path_factory):
+    """The welding job simulated with a PID controller, its deviation drawn 5x."""
+    chromium()
+    html = tmp_path_factory.mktemp("simulated") / "replay.html"
+    proc = subprocess.run([*drake6r_command(), "plan", str(WELD), "--simulate", "--controller", "pid",
+                           "--exaggerate", "5", "--html", str(html)],
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    return html
+
+
+def test_html_replay_shows_planned_and_simulated_traces(browser, replay, simulated_replay, tmp_path):
+    shots = {}
+    for name, html in (("planned only", replay), ("with simulation", simulated_replay)):
+        page = browser.open(html.as_uri())
+        browser.wait_for(page, MESHCAT_READY)
+        shots[name] = seek_and_shoot(browser, page, 30.0, tmp_path / f"{name.replace(' ', '_')}.png")
+    green, magenta = trace_masks(shots["with simulation"])
+    assert green.sum() > 300, f"planned trace: only {green.sum()} green pixels"
+    assert magenta.sum() > 300, f"simulated trace: only {magenta.sum()} magenta pixels"
+    # Without --simulate there is no second trace: the magenta comes from the simulation.
+    green_only, magenta_none = trace_masks(shots["planned only"])
+    assert green_only.sum() > 300 and magenta_none.sum() < 20
+    assert_robot_visible(shots["with simulation"])
+
+
 def seek_and_shoot(browser, session, t, png):
     assert browser.evaluate(session, MESHCAT_SEEK.format(t=t)) > 0, "the page has no animation"
     return browser.screenshot(session, png)

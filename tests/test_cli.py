@@ -207,3 +207,23 @@ def test_plan_time_outside_the_plan_is_bad_input(tmp_path):
     out = run("plan", job, "--meshcat", "--time", 1e6, "--duration", 0)
     assert out.returncode == 2
     assert "--time: expected a time in [0" in out.stderr
+
+
+def test_plan_simulate_prints_the_accuracy_table_and_writes_its_plots(tmp_path):
+    weld = Path(__file__).resolve().parents[1] / "examples" / "jobs" / "weld_seam.yaml"
+    out = run("plan", weld, "--simulate", "--plots", tmp_path, timeout=300)
+    assert out.returncode == 0, out.stderr
+    assert "Simulated motion accuracy" in out.stdout
+    # One row per LIN seam of the job, with the distance from the exact seam line.
+    for seam in ("seam 1", "seam 2"):
+        assert any(line.startswith(seam) for line in out.stdout.splitlines()), seam
+    assert "line dev max" in out.stdout
+    for name in ("simulation_seam_deviation.png", "simulation_speed.png", "joints.png"):
+        assert (tmp_path / name).stat().st_size > 10_000, name
+
+
+def test_plan_simulate_rejects_a_bad_payload_factor(tmp_path):
+    weld = Path(__file__).resolve().parents[1] / "examples" / "jobs" / "weld_seam.yaml"
+    out = run("plan", weld, "--simulate", "--payload-factor", "-1")
+    assert out.returncode == 2
+    assert "--payload-factor: expected a positive number, got -1" in out.stderr
