@@ -242,6 +242,32 @@ def test_arm_fully_folded(robot, rng):
         assert joint_gap(sol.q[slot], q) < 1e-6
 
 
+def test_nearly_folded_with_centre_near_axis_2_batch_and_single():
+    # c2 = c3, a1 = a2 = 0: folded, the wrist centre is on axis 2; 1.8e-4 rad from the fold
+    # the batch solver's algebraic θ23 once lost 1e-9 rad (found by the property test).
+    model = {
+        "name": "folds_onto_axis_2", "source": "test", "verified": "no",
+        "opw": {"a1_m": 0.0, "a2_m": 0.0, "b_m": 0.0, "c1_m": 1.0, "c2_m": 0.1875, "c3_m": 0.1875,
+                "c4_m": 0.0, "offsets_deg": [0.0] * 6, "sign_corrections": [1] * 6},
+        "joints": {"lower_deg": [-180, -180, -180, -360, -180, -360],
+                   "upper_deg": [180, 180, 180, 360, 180, 360], "velocity_deg_s": [100] * 6,
+                   "acceleration_deg_s2": [100] * 6, "effort_nm": [100] * 6},
+        "links": {"mass_kg": [1.0] * 6, "radius_m": [0.05] * 7},
+    }
+    robot = drake6r.robot_from_dict(model, where="test")
+    rng = np.random.default_rng(7)
+    q = rng.uniform(-np.pi, np.pi, size=(30, 6))
+    q[:, 2] = np.pi - rng.uniform(1e-7, 1e-3, size=30) * rng.choice([-1.0, 1.0], size=30)
+    X = drake6r.fk(robot, q)
+    batch = ik(robot, X, q_ref=q)
+    for i in range(len(q)):
+        one = ik(robot, X[i], q_ref=q[i])
+        assert contains(one, q[i], tol=1e-6) and contains(batch[i], q[i], tol=1e-6)
+        np.testing.assert_array_equal(one.valid, batch.valid[i])
+        np.testing.assert_allclose(one.q, batch.q[i], atol=1e-9, equal_nan=True)
+        assert_reproduces(robot, batch[i], X[i])
+
+
 def test_pose_just_outside_reach(robot, rng):
     p = robot.opw
     q = _stretched(robot, rng)
