@@ -76,6 +76,12 @@ class Consts:
         self.hi_tl = [float(v) for v in self.hi_t]
         self.R_TE_l = self.R_TE.tolist()
         self.w_l = [float(v) for v in self.w]
+        # The TCP on the axis of joint 6 (no tool, or one along it): the position check
+        # needs only the third column of the wrist rotation.
+        self.w_axial = bool(self.w[0] == 0.0 and self.w[1] == 0.0)
+        # The scalar solver's constants, unpacked in one go.
+        self.scalars = (self.a1, self.b, self.c1, self.c2, self.c3, self.a2, self.k, self.psi3,
+                        *self.off, *self.sgn, *self.lo_l, *self.hi_l)
         self.wrap_joints = [j for j in range(6)
                             if self.lo[j] < -PI + LIMIT_TOL or self.hi[j] > PI - LIMIT_TOL]
 

@@ -25,11 +25,13 @@ from drake6r.ik_constants import (
     Consts,
 )
 
-# The single-pose result: q (48), errors (16), distances (24), wrist centre (3), packed in one go.
-_PACK91 = struct.Struct("91d").pack
-_NAN = math.nan
-
-
+# The single-pose result packed in one go: 8 slot records of 11 floats (q1..q6, position
+# and rotation error, 3 singularity distances), the wrist centre (3), 8 × (valid, within).
+_PACK = struct.Struct("91d16?").pack
+_F8, _BOOL = np.dtype(np.float64), np.dtype(np.bool_)
+_NAN_ARMS = (math.nan,) * 22  # the records of the two elbows of a missing shoulder
+_NO_ARMS = (False,) * 4
+SQRT_HALF = math.sqrt(0.5)
 def _fit(v: float, j: int, c: Consts):
     """A wrapped joint value outside the exact range: snap it if within ``LIMIT_TOL``,
     else shift it by turns if that fits (joints whose range leaves [-π, π)).
@@ -50,6 +52,25 @@ def _fit(v: float, j: int, c: Consts):
     return v, False
 
 
+def _fit_wrist(q4: float, q5: float, q6: float, ok_arm: bool, c: Consts):
+    """Wrist joint values of which one lies outside its exact range: :func:`_fit` each.
+
+    Returns ``(q4, q5, q6, inside)``, ``inside`` for the whole solution.
+    """
+    inside = ok_arm
+    for j, v in ((3, q4), (4, q5), (5, q6)):
+        if not c.lo_l[j] <= v <= c.hi_l[j]:
+            v, ok = _fit(v, j, c)
+            inside = inside and ok
+            if j == 3:
+                q4 = v
+            elif j == 4:
+                q5 = v
+            else:
+                q6 = v
+    return q4, q5, q6, inside
+
+
 def solve_pose(c: Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float):
     """One pose (4, 4) in plain floats: the formulas of the vectorized path, step by step.
 
@@ -61,14 +82,16 @@ def solve_pose(c: Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float):
         return None
     if l0 != 0.0 or l1 != 0.0 or l2 != 0.0 or l3 != 1.0:
         return None
-    dev = max(
-        abs(r00 * r00 + r10 * r10 + r20 * r20 - 1.0), abs(r01 * r01 + r11 * r11 + r21 * r21 - 1.0),
-        abs(r02 * r02 + r12 * r12 + r22 * r22 - 1.0), abs(r00 * r01 + r10 * r11 + r20 * r21),
-        abs(r00 * r02 + r10 * r12 + r20 * r22), abs(r01 * r02 + r11 * r12 + r21 * r22),
-        abs((r10 * r21 - r20 * r11) * r02 + (r20 * r01 - r00 * r21) * r12
-            + (r00 * r11 - r10 * r01) * r22 - 1.0),
-    )
-    if dev > ORTHO_EXACT:
+    # |RᵀR − I| and |det R − 1| within ORTHO_EXACT, entry by entry (as the batch check).
+    e = ORTHO_EXACT
+    if not (-e <= r00 * r00 + r10 * r10 + r20 * r20 - 1.0 <= e
+            and -e <= r01 * r01 + r11 * r11 + r21 * r21 - 1.0 <= e
+            and -e <= r02 * r02 + r12 * r12 + r22 * r22 - 1.0 <= e
+            and -e <= r00 * r01 + r10 * r11 + r20 * r21 <= e
+            and -e <= r00 * r02 + r10 * r12 + r20 * r22 <= e
+            and -e <= r01 * r02 + r11 * r12 + r21 * r22 <= e
+            and -e <= (r10 * r21 - r20 * r11) * r02 + (r20 * r01 - r00 * r21) * r12
+            + (r00 * r11 - r10 * r01) * r22 - 1.0 <= e):
         return None
     if not c.identity_TE:
         (a00, a01, a02), (a10, a11, a12), (a20, a21, a22) = c.R_TE_l
@@ -85,14 +108,10 @@ def solve_pose(c: Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float):
     Cy = py - (r10 * w0 + r11 * w1 + r12 * w2)
     Cz = pz - (r20 * w0 + r21 * w1 + r22 * w2)
 
-    a1, b, c1p, c2, c3, a2 = c.a1, c.b, c.c1, c.c2, c.c3, c.a2
-    k, psi3 = c.k, c.psi3
-    o0, o1, o2, o3, o4, o5 = c.off
-    g0, g1, g2, g3, g4, g5 = c.sgn
-    l0, l1, l2, l3, l4, l5 = c.lo_l
-    h0, h1, h2, h3, h4, h5 = c.hi_l
-    floor, INV_TWO_PI = math.floor, 1.0 / TWO_PI
-    atan2, cos, sin, sqrt = math.atan2, math.cos, math.sin, math.sqrt
+    (a1, b, c1p, c2, c3, a2, k, psi3, o0, o1, o2, o3, o4, o5, g0, g1, g2, g3, g4, g5,
+     l0, l1, l2, l3, l4, l5, h0, h1, h2, h3, h4, h5) = c.scalars
+    floor, pi, tau, inv_tau = math.floor, PI, TWO_PI, 1.0 / TWO_PI
+    atan2, cos, sin, sqrt, dist, hypot = math.atan2, math.cos, math.sin, math.sqrt, math.dist, math.hypot
 
     rho2 = Cx * Cx + Cy * Cy
     n2 = rho2 - b * b
@@ -105,18 +124,22 @@ def solve_pose(c: Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float):
     z = Cz - c1p
     denom = 2.0 * c2 * k
     cck = c2 * c2 + c.k2
+    axial = c.w_axial
 
-    qs = [_NAN] * 48
-    err = [_NAN] * 16  # position errors of slots 0..7, then rotation errors
-    dist = [_NAN] * 24
-    within = [False] * 8
-    valid = [False] * 8
+    # One record per slot, no-flip slots 0..3 in `rec`, flip slots 4..7 in `rec_f`:
+    # q1..q6, position error, rotation error, singularity distances (3); flags (valid, within).
+    rec, rec_f, flags, flags_f = [], [], [], []
+    any_valid = any_ok = False
     for sh in (0, 1):
         xs = nn if sh == 0 else -nn
         t1 = base - atan2(b, xs)
         x = xs - a1
         D = (x * x + z * z - cck) / denom
         if not sh_exists or abs(D) > 1.0 + ELBOW_TOL:
+            rec += _NAN_ARMS
+            rec_f += _NAN_ARMS
+            flags += _NO_ARMS
+            flags_f += _NO_ARMS
             continue
         D = 1.0 if D > 1.0 else -1.0 if D < -1.0 else D
         sp = sqrt(1.0 - D * D)
@@ -126,13 +149,12 @@ def solve_pose(c: Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float):
         u00, u02 = ct1 * r00 + st1 * r10, ct1 * r02 + st1 * r12
         e10, e12 = ct1 * r10 - st1 * r00, ct1 * r12 - st1 * r02
         # Joint 1 value and its FK trig, shared by both elbows and wrists.
-        v = (t1 + o0) * g0
-        if not -PI <= v < PI:
-            v -= TWO_PI * floor((v + PI) * INV_TWO_PI)
-        ok1 = l0 <= v <= h0
+        q1 = (t1 + o0) * g0
+        if not -pi <= q1 < pi:
+            q1 -= tau * floor((q1 + pi) * inv_tau)
+        ok1 = l0 <= q1 <= h0
         if not ok1:
-            v, ok1 = _fit(v, 0, c)
-        q1 = v
+            q1, ok1 = _fit(q1, 0, c)
         f1 = g0 * q1 - o0
         fc1, fs1 = cos(f1), sin(f1)
         for el in (0, 1):
@@ -164,26 +186,24 @@ def solve_pose(c: Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float):
                 aa = cw4 * e00 + sw4 * e10
                 m10 = cw4 * e10 - sw4 * e00
                 t6 = atan2(m10, e22 * aa - h * e20)
-                t4f, t6f = t4 + PI, t6 + PI
+                t4f, t6f = t4 + pi, t6 + pi
             aphi = abs(phi)
-            ephi = aphi if aphi < PI - aphi else PI - aphi
-            ew = t5 if t5 < PI - t5 else PI - t5
+            ephi = aphi if aphi < pi - aphi else pi - aphi
+            ew = t5 if t5 < pi - t5 else pi - t5
 
             # Joint values 2, 3 and the arm's FK (shared by both wrist slots).
-            v = (t2 + o1) * g1
-            if not -PI <= v < PI:
-                v -= TWO_PI * floor((v + PI) * INV_TWO_PI)
-            ok = l1 <= v <= h1
-            if not ok:
-                v, ok = _fit(v, 1, c)
-            q2, ok_arm = v, ok1 and ok
-            v = (t3 + o2) * g2
-            if not -PI <= v < PI:
-                v -= TWO_PI * floor((v + PI) * INV_TWO_PI)
-            ok = l2 <= v <= h2
-            if not ok:
-                v, ok = _fit(v, 2, c)
-            q3, ok_arm = v, ok_arm and ok
+            q2 = (t2 + o1) * g1
+            if not -pi <= q2 < pi:
+                q2 -= tau * floor((q2 + pi) * inv_tau)
+            q3 = (t3 + o2) * g2
+            if not -pi <= q3 < pi:
+                q3 -= tau * floor((q3 + pi) * inv_tau)
+            if l1 <= q2 <= h1 and l2 <= q3 <= h2:
+                ok_arm = ok1
+            else:
+                q2, ok2 = _fit(q2, 1, c) if not l1 <= q2 <= h1 else (q2, True)
+                q3, ok3 = _fit(q3, 2, c) if not l2 <= q3 <= h2 else (q3, True)
+                ok_arm = ok1 and ok2 and ok3
             f2 = g1 * q2 - o1
             g23 = f2 + (g2 * q3 - o2)
             fcb, fsb = cos(f2), sin(f2)
@@ -193,76 +213,105 @@ def solve_pose(c: Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float):
             dy = cx1 * fs1 + b * fc1 - Cy
             dz = c2 * fcb + c3 * fc23 - a2 * fs23 + c1p - Cz
             uu = fc1 * dx + fs1 * dy
+            # Wrist-centre error in the forearm frame.
             ex0 = fc23 * uu - fs23 * dz
             ey0 = fc1 * dy - fs1 * dx
             ez0 = fs23 * uu + fc23 * dz
-            # T = R_0cᵀ R of the returned arm angles.
+            # T = R_0cᵀ R of the returned arm angles, what R_ce of the wrist must equal,
+            # column-major with T01 and T20 negated (R_ce's are written negated below).
             uj = fc1 * r00 + fs1 * r10
             T00, T10, T20 = fc23 * uj - fs23 * r20, fc1 * r10 - fs1 * r00, fs23 * uj + fc23 * r20
             uj = fc1 * r01 + fs1 * r11
             T01, T11, T21 = fc23 * uj - fs23 * r21, fc1 * r11 - fs1 * r01, fs23 * uj + fc23 * r21
             uj = fc1 * r02 + fs1 * r12
             T02, T12, T22 = fc23 * uj - fs23 * r22, fc1 * r12 - fs1 * r02, fs23 * uj + fc23 * r22
+            T = (T00, T10, -T20, -T01, T11, T21, T02, T12, T22)
+            # TCP error = centre error + (R_ce − T) w: move the centre error by −T w once.
+            ex0 -= T00 * w0 + T01 * w1 + T02 * w2
+            ey0 -= T10 * w0 + T11 * w1 + T12 * w2
+            ez0 -= T20 * w0 + T21 * w1 + T22 * w2
 
-            arm = 2 * sh + el
-            for slot, a4, a5, a6 in ((arm, t4, t5, t6), (arm + 4, t4f, -t5, t6f)):
-                v = (a4 + o3) * g3
-                if not -PI <= v < PI:
-                    v -= TWO_PI * floor((v + PI) * INV_TWO_PI)
-                ok = l3 <= v <= h3
-                if not ok:
-                    v, ok = _fit(v, 3, c)
-                q4, ok_all = v, ok_arm and ok
-                v = (a5 + o4) * g4
-                if not -PI <= v < PI:
-                    v -= TWO_PI * floor((v + PI) * INV_TWO_PI)
-                ok = l4 <= v <= h4
-                if not ok:
-                    v, ok = _fit(v, 4, c)
-                q5, ok_all = v, ok_all and ok
-                v = (a6 + o5) * g5
-                if not -PI <= v < PI:
-                    v -= TWO_PI * floor((v + PI) * INV_TWO_PI)
-                ok = l5 <= v <= h5
-                if not ok:
-                    v, ok = _fit(v, 5, c)
-                q6, ok_all = v, ok_all and ok
-                i6 = 6 * slot
-                qs[i6:i6 + 6] = q1, q2, q3, q4, q5, q6
-                i3 = 3 * slot
-                dist[i3:i3 + 3] = nn, ephi, ew
-                within[slot] = ok_all
-                # FK of the wrist of the returned values, against T.
-                f4, f5, f6 = g3 * q4 - o3, g4 * q5 - o4, g5 * q6 - o5
-                c4_, s4_, c5_, s5_, c6_, s6_ = cos(f4), sin(f4), cos(f5), sin(f5), cos(f6), sin(f6)
-                c4c5, s4c5 = c4_ * c5_, s4_ * c5_
-                d00 = c4c5 * c6_ - s4_ * s6_ - T00
-                d10 = s4c5 * c6_ + c4_ * s6_ - T10
-                d20 = -s5_ * c6_ - T20
-                d01 = -c4c5 * s6_ - s4_ * c6_ - T01
-                d11 = c4_ * c6_ - s4c5 * s6_ - T11
-                d21 = s5_ * s6_ - T21
-                d02 = c4_ * s5_ - T02
-                d12 = s4_ * s5_ - T12
-                d22 = c5_ - T22
-                ex = ex0 + d00 * w0 + d01 * w1 + d02 * w2
-                ey = ey0 + d10 * w0 + d11 * w1 + d12 * w2
-                ez = ez0 + d20 * w0 + d21 * w1 + d22 * w2
-                perr = sqrt(ex * ex + ey * ey + ez * ez)
-                rerr = sqrt(0.5 * (d00 * d00 + d10 * d10 + d20 * d20 + d01 * d01 + d11 * d11 + d21 * d21
-                                   + d02 * d02 + d12 * d12 + d22 * d22))
-                err[slot] = perr
-                err[slot + 8] = rerr
-                valid[slot] = perr <= pos_tol and rerr <= rot_tol
+            # The two wrist slots: joint values, then the FK of the wrist against T, the
+            # rotation error as ‖R_ce − T‖_F / √2 by math.dist.  Written out twice rather
+            # than looped: a loop over tuples costs more than the arithmetic here.  The
+            # flip's θ5 trig is the no-flip's, negated, when its returned value is bit for
+            # bit the negated one (cos is even, sin odd).
+            q4 = (t4 + o3) * g3
+            if not -pi <= q4 < pi:
+                q4 -= tau * floor((q4 + pi) * inv_tau)
+            q5 = (t5 + o4) * g4
+            if not -pi <= q5 < pi:
+                q5 -= tau * floor((q5 + pi) * inv_tau)
+            q6 = (t6 + o5) * g5
+            if not -pi <= q6 < pi:
+                q6 -= tau * floor((q6 + pi) * inv_tau)
+            if l3 <= q4 <= h3 and l4 <= q5 <= h4 and l5 <= q6 <= h5:
+                inside = ok_arm
+            else:
+                q4, q5, q6, inside = _fit_wrist(q4, q5, q6, ok_arm, c)
+            f4, f5, f6 = g3 * q4 - o3, g4 * q5 - o4, g5 * q6 - o5
+            c4, s4, c5, s5, c6, s6 = cos(f4), sin(f4), cos(f5), sin(f5), cos(f6), sin(f6)
+            c4c5, s4c5 = c4 * c5, s4 * c5
+            E02, E12 = c4 * s5, s4 * s5
+            if axial:
+                perr = hypot(ex0 + E02 * w2, ey0 + E12 * w2, ez0 + c5 * w2)
+            else:
+                E00, E10, E11 = c4c5 * c6 - s4 * s6, s4c5 * c6 + c4 * s6, c4 * c6 - s4c5 * s6
+                E01, E20, E21 = -c4c5 * s6 - s4 * c6, -s5 * c6, s5 * s6
+                perr = hypot(ex0 + E00 * w0 + E01 * w1 + E02 * w2, ey0 + E10 * w0 + E11 * w1 + E12 * w2,
+                             ez0 + E20 * w0 + E21 * w1 + c5 * w2)
+            rerr = SQRT_HALF * dist((c4c5 * c6 - s4 * s6, s4c5 * c6 + c4 * s6, s5 * c6, c4c5 * s6 + s4 * c6,
+                                     c4 * c6 - s4c5 * s6, s5 * s6, E02, E12, c5), T)
+            valid = perr <= pos_tol and rerr <= rot_tol
+            if valid:
+                any_valid = True
+                if inside:
+                    any_ok = True
+            rec += (q1, q2, q3, q4, q5, q6, perr, rerr, nn, ephi, ew)
+            flags += (valid, inside)
 
-    status = STATUS_OUT_OF_REACH
-    for s in range(8):
-        if valid[s]:
-            if within[s]:
-                status = STATUS_OK
-                break
-            status = STATUS_OUTSIDE_LIMITS
-    floats = np.frombuffer(bytearray(_PACK91(*qs, *err, *dist, Cx, Cy, Cz)))
-    flags = np.array(valid + within)
-    return (floats[:48].reshape(8, 6), flags[:8], flags[8:], floats[64:88].reshape(8, 3), floats[48:56],
-            floats[56:64], np.array(status, dtype=np.int8), floats[88:])
+            q4 = (t4f + o3) * g3
+            if not -pi <= q4 < pi:
+                q4 -= tau * floor((q4 + pi) * inv_tau)
+            q5f = (o4 - t5) * g4
+            if not -pi <= q5f < pi:
+                q5f -= tau * floor((q5f + pi) * inv_tau)
+            q6 = (t6f + o5) * g5
+            if not -pi <= q6 < pi:
+                q6 -= tau * floor((q6 + pi) * inv_tau)
+            if l3 <= q4 <= h3 and l4 <= q5f <= h4 and l5 <= q6 <= h5:
+                inside = ok_arm
+            else:
+                q4, q5f, q6, inside = _fit_wrist(q4, q5f, q6, ok_arm, c)
+            f4, f5f, f6 = g3 * q4 - o3, g4 * q5f - o4, g5 * q6 - o5
+            if f5f == -f5:
+                s5 = -s5
+            else:
+                c5, s5 = cos(f5f), sin(f5f)
+            c4, s4, c6, s6 = cos(f4), sin(f4), cos(f6), sin(f6)
+            c4c5, s4c5 = c4 * c5, s4 * c5
+            E02, E12 = c4 * s5, s4 * s5
+            if axial:
+                perr = hypot(ex0 + E02 * w2, ey0 + E12 * w2, ez0 + c5 * w2)
+            else:
+                E00, E10, E11 = c4c5 * c6 - s4 * s6, s4c5 * c6 + c4 * s6, c4 * c6 - s4c5 * s6
+                E01, E20, E21 = -c4c5 * s6 - s4 * c6, -s5 * c6, s5 * s6
+                perr = hypot(ex0 + E00 * w0 + E01 * w1 + E02 * w2, ey0 + E10 * w0 + E11 * w1 + E12 * w2,
+                             ez0 + E20 * w0 + E21 * w1 + c5 * w2)
+            rerr = SQRT_HALF * dist((c4c5 * c6 - s4 * s6, s4c5 * c6 + c4 * s6, s5 * c6, c4c5 * s6 + s4 * c6,
+                                     c4 * c6 - s4c5 * s6, s5 * s6, E02, E12, c5), T)
+            valid = perr <= pos_tol and rerr <= rot_tol
+            if valid:
+                any_valid = True
+                if inside:
+                    any_ok = True
+            rec_f += (q1, q2, q3, q4, q5f, q6, perr, rerr, nn, ephi, ew)
+            flags_f += (valid, inside)
+
+    status = STATUS_OK if any_ok else STATUS_OUTSIDE_LIMITS if any_valid else STATUS_OUT_OF_REACH
+    buf = bytearray(_PACK(*rec, *rec_f, Cx, Cy, Cz, *flags, *flags_f))
+    table = np.frombuffer(buf, _F8, 91)
+    slots = table[:88].reshape(8, 11)
+    masks = np.frombuffer(buf, _BOOL, 16, 728).reshape(8, 2)
+    return (slots[:, :6], masks[:, 0], masks[:, 1], slots[:, 8:], slots[:, 6], slots[:, 7],
+            np.array(status, dtype=np.int8), table[88:])

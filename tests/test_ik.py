@@ -410,6 +410,69 @@ def test_batch_equals_loop(robot, rng):
         np.testing.assert_allclose(one.wrist_centre, batch.wrist_centre[i], atol=1e-12)
 
 
+def _edge_configurations(robot, rng):
+    """Configurations at the named edge cases: wrist singular, stretched, folded, quarter turns,
+    joints at their limits, the wrist centre on axis 1 (b = 0)."""
+    p = robot.opw
+    out = []
+    for theta5 in (0.0, 1e-12, -1e-9, np.pi - 1e-12):
+        th = opw_theta(p, random_configurations(robot, 1, rng)[0])
+        th[4] = theta5
+        out.append(opw_q(p, th))
+    for _ in range(3):
+        out.append(_stretched(robot, rng))
+        th = opw_theta(p, random_configurations(robot, 1, rng)[0])
+        th[2] = np.pi - math.atan2(p.a2, p.c3)
+        out.append(opw_q(p, th))
+    values = np.array([0.0, np.pi / 2, -np.pi / 2, np.pi])
+    quarter = values[rng.integers(0, 4, size=(40, 6))]
+    out.extend(quarter[robot.within_limits(quarter)][:6])
+    for j in range(6):
+        for limit in (robot.q_lower, robot.q_upper):
+            q = random_configurations(robot, 1, rng)[0]
+            q[j] = limit[j]
+            out.append(q)
+    if p.b == 0.0:
+        t3 = _centre_on_axis1(p, 0.4)
+        if t3 is not None:
+            out.append(opw_q(p, np.array([0.7, 0.4, t3, 0.3, 0.8, -0.4])))
+    return np.array(out)
+
+
+@pytest.mark.parametrize("with_ref", [False, True])
+def test_single_pose_path_equals_batch_on_edge_cases(robot, rng, with_ref):
+    # The scalar single-pose solver and the vectorized one, field by field, where the
+    # special cases (q_ref substitutions, clamps, snapping at limits, turns) kick in.
+    q = _edge_configurations(robot, rng)
+    X = drake6r.fk(robot, q)
+    X[-1, :3, 3] *= 1.0 + 1e-9  # and a pose a hair outside the reach (or inside)
+    ref = q if with_ref else None
+    batch = ik(robot, X, q_ref=ref)
+    for i in range(len(q)):
+        one = ik(robot, X[i], q_ref=None if ref is None else ref[i])
+        assert one.shape == ()
+        # Modulo 2π: at a half turn the two round to either end of [-π, π).  Near a
+        # singularity the joint values themselves are ill-conditioned (θ4, θ6 alone near
+        # θ5 = 0, φ to ~sqrt(eps) at a stretched elbow): there both must reproduce the pose.
+        np.testing.assert_array_equal(np.isnan(one.q), np.isnan(batch.q[i]))
+        exists = ~np.isnan(one.q).any(axis=-1)
+        regular = exists & np.all(one.singularity_distance > 1e-6, axis=-1)
+        assert np.all(joint_gap(one.q[regular], batch.q[i][regular]) < 1e-9)
+        np.testing.assert_array_equal(one.valid, batch.valid[i])
+        np.testing.assert_array_equal(one.within_limits, batch.within_limits[i])
+        np.testing.assert_array_equal(np.isnan(one.position_error), np.isnan(batch.position_error[i]))
+        np.testing.assert_allclose(one.position_error, batch.position_error[i], atol=1e-12, equal_nan=True)
+        np.testing.assert_allclose(one.rotation_error, batch.rotation_error[i], atol=1e-12, equal_nan=True)
+        # (1e-7: the elbow's distance is the ill-conditioned φ.)
+        np.testing.assert_allclose(one.singularity_distance, batch.singularity_distance[i], atol=1e-7,
+                                   equal_nan=True)
+        assert one.status == batch.status[i] and one.reason() == batch.reason(i)
+        np.testing.assert_allclose(one.wrist_centre, batch.wrist_centre[i], atol=1e-12)
+        if one.valid.any():
+            assert_reproduces(robot, one, X[i])
+            assert_reproduces(robot, batch[i], X[i])
+
+
 def test_singular_flags_off_away_from_singularities(robot, rng):
     q = random_configurations(robot, 300, rng)
     sol = ik(robot, drake6r.fk(robot, q))
