@@ -197,9 +197,10 @@ def _solve_chunk(c: Consts, X: np.ndarray, th_ref, start: int, shape: tuple, out
     c23 = cg * cp + sg * spsi
     s23 = sg * cp - cg * spsi
     degenerate = ~(s2 > 1e-24)  # wrist centre on axis 2 (c2 = k, folded): θ2 is free
-    # Near that fold A and B cancel and (cb, sb) is no longer a unit vector: θ23 from
-    # the algebra would disagree with θ2 (rotation errors of 1e-9 seen); take it from θ2 + θ3.
-    shaky = degenerate | (np.abs(cb * cb + sb * sb - 1.0) > 1e-13)
+    # Near that fold A = c2 + k cos φ cancels: (cb, sb) is off by ~eps k / sqrt(s2) and
+    # θ23 from the algebra would disagree with θ2 (1e-9 rad seen at s2 = 3e-8 k²); there
+    # take it from θ2 + θ3 (at s2 = 1e-5 k² the algebra is good to ~1e-13).
+    shaky = ~(s2 >= 1e-5 * c.k2)  # (NaN-safe: degenerate implies shaky)
     if shaky.any():
         if degenerate.any():
             t2 = np.where(degenerate, 0.0 if th_ref is None else th_ref[:, 1], t2)
