@@ -101,10 +101,6 @@ SINGULAR_TOL = (1e-6, 1e-6, 1e-6)
 _SING_ARR = np.array(SINGULAR_TOL)
 
 
-def _set_dict(obj, d):
-    object.__setattr__(obj, "__dict__", d)
-
-
 @dataclass(frozen=True)
 class Nearest:
     """The solution nearest a reference configuration, per pose.
@@ -181,9 +177,10 @@ class IKSolutions:
     @classmethod
     def _fast(cls, q, valid, within_limits, singularity_distance, position_error, rotation_error, status,
               wrist_centre, q_ref, robot, position_tol, rotation_tol) -> IKSolutions:
-        """Construct without the frozen dataclass's per-field ``object.__setattr__`` (µs on one pose)."""
+        """Construct without the frozen dataclass's per-field ``object.__setattr__`` (µs on one pose):
+        fill the instance dict directly (frozen only guards ``__setattr__``)."""
         obj = object.__new__(cls)
-        _set_dict(obj, {
+        obj.__dict__.update({
             "q": q, "valid": valid, "within_limits": within_limits,
             "singularity_distance": singularity_distance, "position_error": position_error,
             "rotation_error": rotation_error, "status": status, "wrist_centre": wrist_centre,
@@ -462,9 +459,11 @@ def ik(robot: Robot, X, q_ref=None, *, frame: str = "tcp", position_tol: float =
         On a malformed pose or ``q_ref`` (shape, NaN/inf, not a rotation).
     """
     c = consts_for(robot, frame)
-    for name, tol in (("position_tol", position_tol), ("rotation_tol", rotation_tol)):
-        if not (isinstance(tol, (int, float)) and math.isfinite(tol) and tol > 0):
-            raise InputError(f"Expected {name} as a positive number, got {tol!r}")
+    if not (type(position_tol) is float and type(rotation_tol) is float
+            and 0.0 < position_tol < math.inf and 0.0 < rotation_tol < math.inf):
+        for name, tol in (("position_tol", position_tol), ("rotation_tol", rotation_tol)):
+            if not (isinstance(tol, (int, float)) and math.isfinite(tol) and tol > 0):
+                raise InputError(f"Expected {name} as a positive number, got {tol!r}")
     if q_ref is not None:
         q_ref = check_joints(q_ref, name="q_ref")
     if type(X) is np.ndarray and X.shape == (4, 4) and X.dtype == np.float64 and (

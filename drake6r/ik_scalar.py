@@ -157,6 +157,9 @@ def solve_pose(c: Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float):
             q1, ok1 = _fit(q1, 0, c)
         f1 = g0 * q1 - o0
         fc1, fs1 = cos(f1), sin(f1)
+        # FK check: Rz(−θ1) R of the returned θ1, rows 0 and 1 (row 2 is R's own).
+        v00, v01, v02 = fc1 * r00 + fs1 * r10, fc1 * r01 + fs1 * r11, fc1 * r02 + fs1 * r12
+        T10, T11, T12 = fc1 * r10 - fs1 * r00, fc1 * r11 - fs1 * r01, fc1 * r12 - fs1 * r02
         for el in (0, 1):
             sphi = sp if sh == el else -sp
             phi = atan2(sphi, D)
@@ -217,19 +220,20 @@ def solve_pose(c: Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float):
             ex0 = fc23 * uu - fs23 * dz
             ey0 = fc1 * dy - fs1 * dx
             ez0 = fs23 * uu + fc23 * dz
-            # T = R_0cᵀ R of the returned arm angles, what R_ce of the wrist must equal,
-            # column-major with T01 and T20 negated (R_ce's are written negated below).
-            uj = fc1 * r00 + fs1 * r10
-            T00, T10, T20 = fc23 * uj - fs23 * r20, fc1 * r10 - fs1 * r00, fs23 * uj + fc23 * r20
-            uj = fc1 * r01 + fs1 * r11
-            T01, T11, T21 = fc23 * uj - fs23 * r21, fc1 * r11 - fs1 * r01, fs23 * uj + fc23 * r21
-            uj = fc1 * r02 + fs1 * r12
-            T02, T12, T22 = fc23 * uj - fs23 * r22, fc1 * r12 - fs1 * r02, fs23 * uj + fc23 * r22
+            # T = R_0cᵀ R = Ry(−θ23) Rz(−θ1) R of the returned arm angles, what R_ce of the
+            # wrist must equal, column-major with T01 and T20 negated (as written below).
+            T00, T01, T02 = fc23 * v00 - fs23 * r20, fc23 * v01 - fs23 * r21, fc23 * v02 - fs23 * r22
+            T20, T21, T22 = fs23 * v00 + fc23 * r20, fs23 * v01 + fc23 * r21, fs23 * v02 + fc23 * r22
             T = (T00, T10, -T20, -T01, T11, T21, T02, T12, T22)
             # TCP error = centre error + (R_ce − T) w: move the centre error by −T w once.
-            ex0 -= T00 * w0 + T01 * w1 + T02 * w2
-            ey0 -= T10 * w0 + T11 * w1 + T12 * w2
-            ez0 -= T20 * w0 + T21 * w1 + T22 * w2
+            if axial:
+                ex0 -= T02 * w2
+                ey0 -= T12 * w2
+                ez0 -= T22 * w2
+            else:
+                ex0 -= T00 * w0 + T01 * w1 + T02 * w2
+                ey0 -= T10 * w0 + T11 * w1 + T12 * w2
+                ez0 -= T20 * w0 + T21 * w1 + T22 * w2
 
             # The two wrist slots: joint values, then the FK of the wrist against T, the
             # rotation error as ‖R_ce − T‖_F / √2 by math.dist.  Written out twice rather
