@@ -31,12 +31,14 @@ _PACK = struct.Struct("91d16?").pack
 _F8, _BOOL = np.dtype(np.float64), np.dtype(np.bool_)
 _NAN_ARMS = (math.nan,) * 22  # the records of the two elbows of a missing shoulder
 _NO_ARMS = (False,) * 4
-SQRT_HALF = math.sqrt(0.5)
+_SQRT_HALF = math.sqrt(0.5)
+
+
 def _fit(v: float, j: int, c: Consts):
     """A wrapped joint value outside the exact range: snap it if within ``LIMIT_TOL``,
     else shift it by turns if that fits (joints whose range leaves [-π, π)).
 
-    Returns ``(value, inside)``, the same steps as :func:`_joint`.
+    Returns ``(value, inside)``, the same steps as ``drake6r.ik_batch._joint``.
     """
     lo_t, hi_t = c.lo_tl[j], c.hi_tl[j]
     if not lo_t <= v <= hi_t and j in c.wrap_joints:
@@ -58,24 +60,32 @@ def _fit_wrist(q4: float, q5: float, q6: float, ok_arm: bool, c: Consts):
     Returns ``(q4, q5, q6, inside)``, ``inside`` for the whole solution.
     """
     inside = ok_arm
-    for j, v in ((3, q4), (4, q5), (5, q6)):
-        if not c.lo_l[j] <= v <= c.hi_l[j]:
-            v, ok = _fit(v, j, c)
-            inside = inside and ok
-            if j == 3:
-                q4 = v
-            elif j == 4:
-                q5 = v
-            else:
-                q6 = v
+    if not c.lo_l[3] <= q4 <= c.hi_l[3]:
+        q4, ok = _fit(q4, 3, c)
+        inside = inside and ok
+    if not c.lo_l[4] <= q5 <= c.hi_l[4]:
+        q5, ok = _fit(q5, 4, c)
+        inside = inside and ok
+    if not c.lo_l[5] <= q6 <= c.hi_l[5]:
+        q6, ok = _fit(q6, 5, c)
+        inside = inside and ok
     return q4, q5, q6, inside
 
 
 def solve_pose(c: Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float):
-    """One pose (4, 4) in plain floats: the formulas of the vectorized path, step by step.
+    """Every solution of one TCP pose X (4, 4) in plain floats: the formulas of the batch path.
 
-    Returns None when the pose needs the general path (non-finite entries,
-    a rotation to project or to reject), which raises or repairs.
+    Each of the 8 slots is checked by the forward kinematics of its returned
+    joint values: the arm (θ1..θ3) once per arm branch, the wrist rotation
+    R_ce(θ4, θ5, θ6) per slot.
+
+    Returns
+    -------
+    tuple or None
+        The fields of :class:`drake6r.ik.IKSolutions` from ``q`` to
+        ``wrist_centre``; None when the pose needs the general path
+        (non-finite entries, a rotation to project or to reject), which raises
+        or repairs.
     """
     (r00, r01, r02, px), (r10, r11, r12, py), (r20, r21, r22, pz), (l0, l1, l2, l3) = X.tolist()
     if not math.isfinite(r00 + r01 + r02 + px + r10 + r11 + r12 + py + r20 + r21 + r22 + pz):
@@ -259,13 +269,14 @@ def solve_pose(c: Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float):
             E02, E12 = c4 * s5, s4 * s5
             if axial:
                 perr = hypot(ex0 + E02 * w2, ey0 + E12 * w2, ez0 + c5 * w2)
-            else:
+                rerr = _SQRT_HALF * dist((c4c5 * c6 - s4 * s6, s4c5 * c6 + c4 * s6, s5 * c6,
+                                          c4c5 * s6 + s4 * c6, c4 * c6 - s4c5 * s6, s5 * s6, E02, E12, c5), T)
+            else:  # R_ce entries, E01 and E20 negated (n01, n20) as in T
                 E00, E10, E11 = c4c5 * c6 - s4 * s6, s4c5 * c6 + c4 * s6, c4 * c6 - s4c5 * s6
-                E01, E20, E21 = -c4c5 * s6 - s4 * c6, -s5 * c6, s5 * s6
-                perr = hypot(ex0 + E00 * w0 + E01 * w1 + E02 * w2, ey0 + E10 * w0 + E11 * w1 + E12 * w2,
-                             ez0 + E20 * w0 + E21 * w1 + c5 * w2)
-            rerr = SQRT_HALF * dist((c4c5 * c6 - s4 * s6, s4c5 * c6 + c4 * s6, s5 * c6, c4c5 * s6 + s4 * c6,
-                                     c4 * c6 - s4c5 * s6, s5 * s6, E02, E12, c5), T)
+                n01, n20, E21 = c4c5 * s6 + s4 * c6, s5 * c6, s5 * s6
+                perr = hypot(ex0 + E00 * w0 - n01 * w1 + E02 * w2, ey0 + E10 * w0 + E11 * w1 + E12 * w2,
+                             ez0 - n20 * w0 + E21 * w1 + c5 * w2)
+                rerr = _SQRT_HALF * dist((E00, E10, n20, n01, E11, E21, E02, E12, c5), T)
             valid = perr <= pos_tol and rerr <= rot_tol
             if valid:
                 any_valid = True
@@ -297,13 +308,14 @@ def solve_pose(c: Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float):
             E02, E12 = c4 * s5, s4 * s5
             if axial:
                 perr = hypot(ex0 + E02 * w2, ey0 + E12 * w2, ez0 + c5 * w2)
-            else:
+                rerr = _SQRT_HALF * dist((c4c5 * c6 - s4 * s6, s4c5 * c6 + c4 * s6, s5 * c6,
+                                          c4c5 * s6 + s4 * c6, c4 * c6 - s4c5 * s6, s5 * s6, E02, E12, c5), T)
+            else:  # R_ce entries, E01 and E20 negated (n01, n20) as in T
                 E00, E10, E11 = c4c5 * c6 - s4 * s6, s4c5 * c6 + c4 * s6, c4 * c6 - s4c5 * s6
-                E01, E20, E21 = -c4c5 * s6 - s4 * c6, -s5 * c6, s5 * s6
-                perr = hypot(ex0 + E00 * w0 + E01 * w1 + E02 * w2, ey0 + E10 * w0 + E11 * w1 + E12 * w2,
-                             ez0 + E20 * w0 + E21 * w1 + c5 * w2)
-            rerr = SQRT_HALF * dist((c4c5 * c6 - s4 * s6, s4c5 * c6 + c4 * s6, s5 * c6, c4c5 * s6 + s4 * c6,
-                                     c4 * c6 - s4c5 * s6, s5 * s6, E02, E12, c5), T)
+                n01, n20, E21 = c4c5 * s6 + s4 * c6, s5 * c6, s5 * s6
+                perr = hypot(ex0 + E00 * w0 - n01 * w1 + E02 * w2, ey0 + E10 * w0 + E11 * w1 + E12 * w2,
+                             ez0 - n20 * w0 + E21 * w1 + c5 * w2)
+                rerr = _SQRT_HALF * dist((E00, E10, n20, n01, E11, E21, E02, E12, c5), T)
             valid = perr <= pos_tol and rerr <= rot_tol
             if valid:
                 any_valid = True
