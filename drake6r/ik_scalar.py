@@ -167,17 +167,25 @@ def solve_pose(c: Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float):
             q1, ok1 = _fit(q1, 0, c)
         f1 = g0 * q1 - o0
         fc1, fs1 = cos(f1), sin(f1)
-        # FK check: Rz(−θ1) R of the returned θ1, rows 0 and 1 (row 2 is R's own).
+        # FK check: the target centre and Rz(−θ1) R of the returned θ1 in the shoulder frame
+        # (rows 0 and 1; row 2 is R's own).
+        Cu = fc1 * Cx + fs1 * Cy
+        ey_sh = b - (fc1 * Cy - fs1 * Cx)
         v00, v01, v02 = fc1 * r00 + fs1 * r10, fc1 * r01 + fs1 * r11, fc1 * r02 + fs1 * r12
         T10, T11, T12 = fc1 * r10 - fs1 * r00, fc1 * r11 - fs1 * r01, fc1 * r12 - fs1 * r02
+        # Elbow angle φ (sin φ = ±sp) and θ2 = atan2(x, z) − atan2(k sin φ, c2 + k cos φ):
+        # atan2 is odd in y, bit for bit, so the other elbow's values are the negated ones.
+        ph = atan2(sp, D)
+        ephi = ph if ph < pi - ph else pi - ph
+        on_axis_2 = not x * x + z * z > 1e-24  # (c2 = k, folded): θ2 is free
+        beta = atan2(k * sp, c2 + k * D)
         for el in (0, 1):
-            sphi = sp if sh == el else -sp
-            phi = atan2(sphi, D)
-            t3 = phi - psi3
-            if x * x + z * z > 1e-24:
-                t2 = axz - atan2(k * sphi, c2 + k * D)
-            else:  # wrist centre on axis 2 (c2 = k, folded): θ2 is free
+            up = sh == el
+            t3 = (ph if up else -ph) - psi3
+            if on_axis_2:
                 t2 = 0.0 if q_ref is None else g1 * float(q_ref[1]) - o1
+            else:
+                t2 = axz - beta if up else axz + beta
             t23 = t2 + t3
             c23, s23 = cos(t23), sin(t23)
             e02 = c23 * u02 - s23 * r22
@@ -200,8 +208,6 @@ def solve_pose(c: Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float):
                 m10 = cw4 * e10 - sw4 * e00
                 t6 = atan2(m10, e22 * aa - h * e20)
                 t4f, t6f = t4 + pi, t6 + pi
-            aphi = abs(phi)
-            ephi = aphi if aphi < pi - aphi else pi - aphi
             ew = t5 if t5 < pi - t5 else pi - t5
 
             # Joint values 2, 3 and the arm's FK (shared by both wrist slots).
@@ -221,15 +227,12 @@ def solve_pose(c: Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float):
             g23 = f2 + (g2 * q3 - o2)
             fcb, fsb = cos(f2), sin(f2)
             fc23, fs23 = cos(g23), sin(g23)
-            cx1 = c2 * fsb + c3 * fs23 + a2 * fc23 + a1
-            dx = cx1 * fc1 - b * fs1 - Cx
-            dy = cx1 * fs1 + b * fc1 - Cy
-            dz = c2 * fcb + c3 * fc23 - a2 * fs23 + c1p - Cz
-            uu = fc1 * dx + fs1 * dy
-            # Wrist-centre error in the forearm frame.
-            ex0 = fc23 * uu - fs23 * dz
-            ey0 = fc1 * dy - fs1 * dx
-            ez0 = fs23 * uu + fc23 * dz
+            # Wrist-centre error in the shoulder frame (x: cx, y: b, z), then in the forearm frame.
+            dx = c2 * fsb + c3 * fs23 + a2 * fc23 + a1 - Cu
+            dz = c2 * fcb + c3 * fc23 - a2 * fs23 - z
+            ex0 = fc23 * dx - fs23 * dz
+            ey0 = ey_sh
+            ez0 = fs23 * dx + fc23 * dz
             # T = R_0cᵀ R = Ry(−θ23) Rz(−θ1) R of the returned arm angles, what R_ce of the
             # wrist must equal, column-major with T01 and T20 negated (as written below).
             T00, T01, T02 = fc23 * v00 - fs23 * r20, fc23 * v01 - fs23 * r21, fc23 * v02 - fs23 * r22
