@@ -130,6 +130,8 @@ def fk(robot: Robot, q, *, frame: str = "tcp") -> np.ndarray:
     InputError
         If ``q`` has the wrong shape or holds NaN/inf, or ``frame`` is unknown.
     """
+    if not isinstance(robot, Robot):
+        raise InputError(f"Expected a drake6r.Robot (see drake6r.load_robot), got {type(robot).__name__}")
     if frame not in FRAMES:
         raise InputError(f"Expected frame to be one of {FRAMES}, got {frame!r}")
     q = check_joints(q)

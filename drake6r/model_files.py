@@ -57,6 +57,9 @@ from drake6r.errors import ModelError
 from drake6r.robot import DHTable, JointLimits, OPWParameters, Robot, Tool
 from drake6r.rpy import pose_from_xyz_rpy
 
+#: Joint limits beyond this many degrees (three turns) are rejected as typos.
+MAX_JOINT_DEG = 1080.0
+
 _TOP_KEYS = {
     "name": True,
     "description": False,
@@ -206,6 +209,10 @@ def robot_from_dict(data: dict, *, where: str = "<model>") -> Robot:
     lower = r.vector(j["lower_deg"], "joints.lower_deg", 6)
     upper = r.vector(j["upper_deg"], "joints.upper_deg", 6)
     for i in range(6):
+        for key, value in (("lower_deg", lower[i]), ("upper_deg", upper[i])):
+            # The IK enumerates the extra turns of a joint: a few turns is real, a million is a typo.
+            if abs(value) > MAX_JOINT_DEG:
+                r.fail(f"joints.{key}[{i}]", f"expected a limit within ±{MAX_JOINT_DEG:g} deg, got {value:g}")
         if not lower[i] < upper[i]:
             r.fail(f"joints.lower_deg[{i}]",
                    f"lower limit {lower[i]:g} deg of joint {i + 1} is not below its upper limit "
@@ -239,6 +246,8 @@ def robot_from_dict(data: dict, *, where: str = "<model>") -> Robot:
     tool = None
     if "tool" in data:
         t = r.mapping(data["tool"], "tool", _TOOL_KEYS)
+        if r.number(t.get("mass_kg", 0.0), "tool.mass_kg") < 0:
+            r.fail("tool.mass_kg", f"expected a mass >= 0, got {t['mass_kg']:g}")
         tool = Tool(
             X_FT=pose_from_xyz_rpy(r.vector(t["xyz_m"], "tool.xyz_m", 3),
                                    np.radians(r.vector(t["rpy_deg"], "tool.rpy_deg", 3))),
@@ -246,8 +255,6 @@ def robot_from_dict(data: dict, *, where: str = "<model>") -> Robot:
             p_FTcm=r.vector(t.get("com_m", [0.0, 0.0, 0.0]), "tool.com_m", 3),
             name=r.text(t.get("name", "tool"), "tool.name"),
         )
-        if tool.mass < 0:
-            r.fail("tool.mass_kg", f"expected a mass >= 0, got {tool.mass:g}")
     X_WB = np.eye(4)
     if "base" in data:
         b = r.mapping(data["base"], "base", _BASE_KEYS)

@@ -218,6 +218,8 @@ def build_plant(
     RobotPlant
         The plant is finalized; the builder is not yet built.
     """
+    if not isinstance(robot, Robot):
+        raise InputError(f"Expected a drake6r.Robot (see drake6r.load_robot), got {type(robot).__name__}")
     if time_step < 0 or not np.isfinite(time_step):
         raise InputError(f"Expected time_step >= 0 in seconds, got {time_step!r}")
     builder = builder or DiagramBuilder()

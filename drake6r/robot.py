@@ -16,7 +16,8 @@ from functools import cached_property
 
 import numpy as np
 
-from drake6r.transforms import invert_pose
+from drake6r.errors import InputError
+from drake6r.transforms import check_joints, check_pose, invert_pose
 
 N_JOINTS = 6
 
@@ -140,9 +141,18 @@ class Tool:
     name: str = "tool"
 
     def __post_init__(self):
-        object.__setattr__(self, "X_FT", _frozen_array(self.X_FT, (4, 4)))
-        object.__setattr__(self, "p_FTcm", _frozen_array(self.p_FTcm, (3,)))
-        object.__setattr__(self, "mass", float(self.mass))
+        X_FT = check_pose(self.X_FT, name="Tool.X_FT")
+        if X_FT.shape != (4, 4):
+            raise InputError(f"Expected Tool.X_FT of shape (4, 4), got shape {X_FT.shape}")
+        p = check_joints(self.p_FTcm, name="Tool.p_FTcm", n=3)
+        if p.shape != (3,):
+            raise InputError(f"Expected Tool.p_FTcm of shape (3,) in metres, got shape {p.shape}")
+        mass = float(self.mass)
+        if not (np.isfinite(mass) and mass >= 0.0):
+            raise InputError(f"Expected Tool.mass >= 0 in kg, got {self.mass!r}")
+        object.__setattr__(self, "X_FT", _frozen_array(X_FT, (4, 4)))
+        object.__setattr__(self, "p_FTcm", _frozen_array(p, (3,)))
+        object.__setattr__(self, "mass", mass)
 
 
 @dataclass(frozen=True)
@@ -225,8 +235,13 @@ class Robot:
     def __post_init__(self):
         if self.kinematics not in ("dh", "opw"):
             raise ValueError(f"kinematics must be 'dh' or 'opw', got {self.kinematics!r}")
+        X_WB = check_pose(self.X_WB, name="Robot.X_WB")
+        if X_WB.shape != (4, 4):
+            raise InputError(f"Expected the base pose X_WB of shape (4, 4), got shape {X_WB.shape}")
+        if self.tool is not None and not isinstance(self.tool, Tool):
+            raise InputError(f"Expected tool to be a drake6r.Tool or None, got {type(self.tool).__name__}")
         object.__setattr__(self, "X_EF_opw", _frozen_array(self.X_EF_opw, (4, 4)))
-        object.__setattr__(self, "X_WB", _frozen_array(self.X_WB, (4, 4)))
+        object.__setattr__(self, "X_WB", _frozen_array(X_WB, (4, 4)))
         object.__setattr__(self, "link_masses", _frozen_array(self.link_masses, (N_JOINTS,)))
         object.__setattr__(self, "link_radii", _frozen_array(self.link_radii, (N_JOINTS + 1,)))
         object.__setattr__(self, "joint_names", tuple(self.joint_names))
@@ -267,12 +282,12 @@ class Robot:
         return np.all((q >= self.q_lower - tol) & (q <= self.q_upper + tol), axis=-1)
 
     def with_tool(self, tool: Tool | None) -> Robot:
-        """A copy with another tool (or none)."""
+        """A copy with another tool (or none); the tool is validated (see :class:`Tool`)."""
         return dataclasses.replace(self, tool=tool)
 
     def with_base(self, X_WB) -> Robot:
-        """A copy placed at another base pose ``X_WB`` (4, 4)."""
-        return dataclasses.replace(self, X_WB=np.asarray(X_WB, dtype=float))
+        """A copy placed at another base pose ``X_WB`` (4, 4), checked to be a rigid transform."""
+        return dataclasses.replace(self, X_WB=X_WB)
 
     def __repr__(self) -> str:
         tool = f", tool={self.tool.name!r}" if self.tool is not None else ""

@@ -51,6 +51,8 @@ def rpy_to_rotation(rpy_angles) -> np.ndarray:
     r = np.asarray(rpy_angles, dtype=float)
     if r.ndim == 0 or r.shape[-1] != 3:
         raise InputError(f"Expected [roll, pitch, yaw] of shape (..., 3), got shape {r.shape}")
+    if not np.all(np.isfinite(r)):
+        raise InputError(f"Expected finite [roll, pitch, yaw] in rad, got {r}")
     return rot_z(r[..., 2]) @ rot_y(r[..., 1]) @ rot_x(r[..., 0])
 
 
@@ -59,4 +61,6 @@ def pose_from_xyz_rpy(xyz, rpy_angles) -> np.ndarray:
     xyz = np.asarray(xyz, dtype=float)
     if xyz.ndim == 0 or xyz.shape[-1] != 3:
         raise InputError(f"Expected a position of shape (..., 3), got shape {xyz.shape}")
+    if not np.all(np.isfinite(xyz)):
+        raise InputError(f"Expected a finite position in m, got {xyz}")
     return make_pose(rpy_to_rotation(rpy_angles), xyz)

@@ -145,3 +145,59 @@ def test_mutating_the_source_dict_does_not_change_a_loaded_robot():
     robot = drake6r.robot_from_dict(copy.deepcopy(data), where="x")
     data["dh"]["a_m"][1] = 99.0
     assert robot.dh.a[1] == pytest.approx(0.614)
+
+
+def test_absurd_joint_range_is_a_typo(tmp_path):
+    data = _hk6r_data()
+    data["joints"]["upper_deg"] = [165, 75, 130, 180, 105, 1e6]
+    with pytest.raises(ModelError, match=r"key 'joints.upper_deg\[5\]': expected a limit within ±1080 deg"):
+        drake6r.load_robot(_write(tmp_path, data))
+
+
+def test_negative_tool_mass_names_the_key(tmp_path):
+    data = _hk6r_data()
+    data["tool"]["mass_kg"] = -3
+    with pytest.raises(ModelError, match=r"key 'tool.mass_kg': expected a mass >= 0, got -3"):
+        drake6r.load_robot(_write(tmp_path, data))
+
+
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        ({"X_FT": np.eye(4), "mass": -1.0}, r"Tool.mass >= 0 in kg, got -1"),
+        ({"X_FT": np.eye(4), "mass": float("nan")}, r"Tool.mass >= 0"),
+        ({"X_FT": np.full((4, 4), np.nan)}, r"finite pose Tool.X_FT"),
+        ({"X_FT": np.diag([2.0, 1, 1, 1])}, r"rotation block of Tool.X_FT"),
+        ({"X_FT": np.eye(4), "p_FTcm": [0, 0]}, r"Tool.p_FTcm"),
+    ],
+)
+def test_tool_value_is_validated(kwargs, message):
+    with pytest.raises(drake6r.InputError, match=message):
+        drake6r.Tool(**kwargs)
+
+
+def test_with_base_and_with_tool_validate(hk6r):
+    X = np.eye(4)
+    X[0, 3] = np.nan
+    with pytest.raises(drake6r.InputError, match="finite pose Robot.X_WB"):
+        hk6r.with_base(X)
+    with pytest.raises(drake6r.InputError, match=r"Robot.X_WB of shape .*4, 4\), got shape \(3, 3\)"):
+        hk6r.with_base(np.eye(3))
+    with pytest.raises(drake6r.InputError, match="tool to be a drake6r.Tool or None, got ndarray"):
+        hk6r.with_tool(np.eye(4))
+    moved = hk6r.with_base(np.eye(4))
+    assert moved.tool is hk6r.tool
+
+
+def test_api_rejects_a_name_where_a_robot_is_expected():
+    with pytest.raises(drake6r.InputError, match="Expected a drake6r.Robot .* got str"):
+        drake6r.fk("hk6r", np.zeros(6))
+    with pytest.raises(drake6r.InputError, match="Expected a drake6r.Robot"):
+        drake6r.build_plant("hk6r")
+
+
+def test_pose_constructors_refuse_nan():
+    with pytest.raises(drake6r.InputError, match="finite position"):
+        drake6r.pose_from_xyz_rpy([0, np.nan, 0], [0, 0, 0])
+    with pytest.raises(drake6r.InputError, match="finite \\[roll, pitch, yaw\\]"):
+        drake6r.rpy_to_rotation([0, 0, np.inf])
