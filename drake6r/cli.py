@@ -9,7 +9,9 @@ without IK solution), 2 bad input.  Meshcat listens on localhost only.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -40,6 +42,78 @@ def _joints_arg(values, degrees: bool) -> np.ndarray:
                          f"got {len(values)}")
     q = np.array(values, dtype=float)
     return np.radians(q) if degrees else q
+
+
+# -- output options: checked before any planning, and OSErrors while writing named ----------------
+
+
+def _creatable(option: str, value, folder: Path) -> None:
+    """Raise unless a file can be created in ``folder`` or in the nearest folder above that exists.
+
+    A probe file is created and removed at once: permission bits alone do not
+    say whether a folder takes new files (root, read-only or virtual file systems).
+    """
+    from drake6r.errors import InputError
+
+    d = Path(os.path.abspath(folder))
+    while not d.exists() and d != d.parent:
+        d = d.parent
+    if not d.is_dir():
+        raise InputError(f"{option}: cannot write {value}: {d} is not a directory")
+    try:
+        with tempfile.TemporaryFile(dir=d):
+            pass
+    except OSError as exc:
+        raise InputError(f"{option}: cannot write {value}: cannot create files in {d} "
+                         f"({exc.strerror or exc})") from None
+
+
+def _check_output_file(option: str, value) -> None:
+    """A --csv / --html target: not an existing directory, in a folder that can be created/written."""
+    from drake6r.errors import InputError
+
+    path = Path(value)
+    if path.is_dir():
+        raise InputError(f"{option}: expected a file name, got the directory {value}")
+    _creatable(option, value, path.parent)
+
+
+def _check_output_dir(option: str, value) -> None:
+    """A --plots / --out folder: an existing directory, or a path where one can be created."""
+    from drake6r.errors import InputError
+
+    path = Path(value)
+    if path.exists() and not path.is_dir():
+        raise InputError(f"{option}: expected a directory (existing or new), got the file {value}")
+    _creatable(option, value, path if path.is_dir() else path.parent)
+
+
+def _check_outputs(args) -> None:
+    """Check every output option of the command before it does any work."""
+    for option in ("csv", "html"):
+        if getattr(args, option, None):
+            _check_output_file(f"--{option}", getattr(args, option))
+    for option in ("plots", "out"):
+        if getattr(args, option, None):
+            _check_output_dir(f"--{option}", getattr(args, option))
+
+
+class _writing:
+    """``with _writing("--csv"):`` turns an OSError while writing an output into an InputError."""
+
+    def __init__(self, option: str):
+        self.option = option
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, exc_type, exc, tb):
+        if exc_type is not None and issubclass(exc_type, OSError):
+            from drake6r.errors import InputError
+
+            where = f" {exc.filename}" if getattr(exc, "filename", None) else ""
+            raise InputError(f"{self.option}: cannot write{where}: {exc.strerror or exc}") from None
+        return False
 
 
 # -- Meshcat helpers (drake6r.viz does the Meshcat work) ------------------------------------------
@@ -144,7 +218,9 @@ def cmd_fk(args) -> int:
         view = _view(robot, args)
         view.show(q)
         if args.html:
-            print(f"wrote {view.save_html(args.html)}")
+            with _writing("--html"):
+                path = view.save_html(args.html)
+            print(f"wrote {path}")
         if args.meshcat:
             _serve(view, args)
     return EXIT_OK
@@ -189,7 +265,9 @@ def cmd_ik(args) -> int:
                 view.ghost(sol.q[s], name=f"slot_{s}")
         view.points("target", xyz[None], radius=0.015)
         if args.html:
-            print(f"wrote {view.save_html(args.html)}")
+            with _writing("--html"):
+                path = view.save_html(args.html)
+            print(f"wrote {path}")
         if args.meshcat:
             _serve(view, args)
     return EXIT_OK if sol.ok else EXIT_INFEASIBLE
@@ -234,25 +312,27 @@ def _plan(job_path, args) -> int:
         raise InputError(f"--time: expected a time in [{tr.t0:g}, {tr.tf:g}] s, got {args.time:g}")
     sim = _simulate(result, args) if getattr(args, "simulate", False) else None
     if args.csv:
-        Path(args.csv).parent.mkdir(parents=True, exist_ok=True)
-        result.trajectory.to_csv(args.csv, joint_names=result.robot.joint_names)
+        with _writing("--csv"):
+            result.trajectory.to_csv(args.csv, joint_names=result.robot.joint_names)
         print(f"wrote {args.csv}")
     if args.plots:
         from planners.plots import save_plots
 
-        for p in save_plots(result, args.plots):
-            print(f"wrote {p}")
-        if sim is not None:
-            from planners.accuracy import plot_accuracy
+        with _writing("--plots"):
+            written = list(save_plots(result, args.plots))
+            if sim is not None:
+                from planners.accuracy import plot_accuracy
 
-            for p in plot_accuracy(sim, args.plots):
-                print(f"wrote {p}")
+                written += list(plot_accuracy(sim, args.plots))
+        for p in written:
+            print(f"wrote {p}")
     if args.html or args.meshcat:
         view = _view(result.robot, args)
         scene = {"sim": sim, "exaggerate": getattr(args, "exaggerate", 1.0)}
         duration = _job_scene(view, result, **scene)
         if args.html:
-            path = view.save_html(args.html)
+            with _writing("--html"):
+                path = view.save_html(args.html)
             print(f"wrote {path} ({duration:.1f} s animation; open it offline in a browser, "
                   f"?t=SECONDS opens it paused at a time)")
         if args.meshcat:
@@ -396,6 +476,7 @@ def main(argv=None) -> int:
 
     args = build_parser().parse_args(argv)
     try:
+        _check_outputs(args)
         return args.func(args)
     except Drake6rError as exc:
         print(f"error: {exc}", file=sys.stderr)

@@ -227,3 +227,64 @@ def test_plan_simulate_rejects_a_bad_payload_factor(tmp_path):
     out = run("plan", weld, "--simulate", "--payload-factor", "-1")
     assert out.returncode == 2
     assert "--payload-factor: expected a positive number, got -1" in out.stderr
+
+
+def _one_line_error(out, option):
+    assert out.returncode == 2, (out.stdout, out.stderr)
+    assert "Traceback" not in out.stderr, out.stderr
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(f"error: {option}: "), out.stderr
+
+
+@pytest.mark.parametrize("option, target", [
+    ("--csv", "{dir}"),                     # an existing directory
+    ("--html", "{dir}"),
+    ("--plots", "{file}"),                  # an existing regular file
+    ("--csv", "{file}/t.csv"),              # a parent that is a file
+    ("--html", "{file}/sub/r.html"),
+    ("--plots", "{file}/plots"),
+], ids=["csv-is-dir", "html-is-dir", "plots-is-file", "csv-parent-is-file", "html-grandparent-is-file",
+        "plots-parent-is-file"])
+def test_plan_bad_output_path_exits_2_before_planning(tmp_path, option, target):
+    job = tmp_path / "job.yaml"
+    job.write_text(SMALL_JOB)
+    (tmp_path / "a_file").write_text("not a folder\n")
+    (tmp_path / "a_dir").mkdir()
+    path = target.format(dir=tmp_path / "a_dir", file=tmp_path / "a_file")
+    out = run("plan", job, option, path)
+    _one_line_error(out, option)
+    assert path in out.stderr
+    # Checked before planning: no summary table, nothing written.
+    assert "status:" not in out.stdout
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a_dir", "a_file", "job.yaml"]
+    assert (tmp_path / "a_file").read_text() == "not a folder\n" and not list((tmp_path / "a_dir").iterdir())
+
+
+@pytest.mark.skipif(not Path("/proc/self").is_dir(), reason="needs a /proc file system")
+def test_plan_html_in_a_folder_that_takes_no_files_exits_2():
+    # /proc takes no new files, whatever the permission bits say (even for root).
+    out = run("plan", ROOT / "examples" / "jobs" / "pick_and_place.yaml", "--html", "/proc/x.html")
+    _one_line_error(out, "--html")
+    assert "/proc" in out.stderr and "status:" not in out.stdout
+
+
+def test_demo_out_that_is_a_file_exits_2(tmp_path):
+    (tmp_path / "out").write_text("")
+    _one_line_error(run("demo", "--out", tmp_path / "out"), "--out")
+
+
+def test_an_oserror_while_writing_an_output_is_bad_input_naming_the_option(tmp_path, monkeypatch, capsys):
+    # The safety net behind the checks: a failure the checks cannot foresee (disk full, a race).
+    from drake6r import cli
+    from planners.trajectory import Trajectory
+
+    def full_disk(self, path, **kw):
+        raise OSError(28, "No space left on device", str(path))
+
+    monkeypatch.setattr(Trajectory, "to_csv", full_disk)
+    job = tmp_path / "job.yaml"
+    job.write_text(SMALL_JOB)
+    code = cli.main(["plan", str(job), "--csv", str(tmp_path / "t.csv")])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert err == f"error: --csv: cannot write {tmp_path / 't.csv'}: No space left on device\n"
