@@ -35,7 +35,7 @@ import numpy as np
 from drake6r.errors import InputError
 from drake6r.kinematics import tcp_pose
 from drake6r.transforms import check_joints, check_pose, pose_error
-from planners.paths import JointPath, LineSegment, PathFailure
+from planners.paths import POSITION_TOLERANCE, JointPath, LineSegment, PathFailure, joint_label
 
 log = logging.getLogger(__name__)
 
@@ -214,10 +214,11 @@ def line(
             raise InputError(f"line: expected {name} > 0, got {v!r}")
     if not (branch in ("keep", "min_motion") or (isinstance(branch, int | np.integer) and 0 <= branch < 8)):
         raise InputError(f"line: expected branch 'keep', 'min_motion' or a slot 0..7, got {branch!r}")
-    if not robot.within_limits(q0):
-        j = int(np.argmax((q0 < robot.q_lower) | (q0 > robot.q_upper)))
+    bad = (q0 < robot.q_lower - POSITION_TOLERANCE) | (q0 > robot.q_upper + POSITION_TOLERANCE)
+    if bad.any():
+        j = int(np.argmax(bad))
         raise InputError(
-            f"line: q_start joint {j + 1} = {np.degrees(q0[j]):.3f}° is outside its range "
+            f"line: q_start {joint_label(robot, j)} = {np.degrees(q0[j]):.3f}° is outside its range "
             f"[{np.degrees(robot.q_lower[j]):.1f}, {np.degrees(robot.q_upper[j]):.1f}]°"
         )
     dp, dth = pose_error(tcp_pose(robot, q0), X0)

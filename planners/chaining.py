@@ -91,7 +91,8 @@ class ChainResult:
     ----------
     status : str
         ``"ok"``, or the status of the first failing move's path
-        (``"unreachable"``, ``"line_infeasible"``) or timing (``"infeasible"``).
+        (``"unreachable"``, ``"line_infeasible"``) or timing (``"infeasible"``,
+        ``"outside_limits"``).
     reason : str
         With the move index and name when not ok.
     move_index : int or None

@@ -12,7 +12,7 @@ import numpy as np
 from drake6r.errors import InputError
 from drake6r.kinematics import tcp_pose
 from drake6r.transforms import check_joints, check_pose
-from planners.paths import JointPath, PathFailure
+from planners.paths import POSITION_TOLERANCE, JointPath, PathFailure, joint_label
 
 
 def _branch_slot(branch) -> int:
@@ -74,6 +74,12 @@ def resolve_target(robot, q_start, target, *, branch=None):
     return near.q, None
 
 
+def _outside(robot, q) -> int | None:
+    """0-based index of the first joint of q (6,) outside its range (beyond rounding), or None."""
+    bad = (q < robot.q_lower - POSITION_TOLERANCE) | (q > robot.q_upper + POSITION_TOLERANCE)
+    return int(np.argmax(bad)) if bad.any() else None
+
+
 def joint_move(robot, q_start, q_goal, *, branch=None) -> JointPath:
     """Plan a PTP move.
 
@@ -105,10 +111,10 @@ def joint_move(robot, q_start, q_goal, *, branch=None) -> JointPath:
     q0 = check_joints(q_start, name="q_start")
     if q0.shape != (6,):
         raise InputError(f"joint_move: expected q_start of shape (6,), got {q0.shape}")
-    if not robot.within_limits(q0):
-        j = int(np.argmax((q0 < robot.q_lower) | (q0 > robot.q_upper)))
+    j = _outside(robot, q0)
+    if j is not None:
         raise InputError(
-            f"joint_move: q_start joint {j + 1} = {np.degrees(q0[j]):.3f}° is outside its range "
+            f"joint_move: q_start {joint_label(robot, j)} = {np.degrees(q0[j]):.3f}° is outside its range "
             f"[{np.degrees(robot.q_lower[j]):.1f}, {np.degrees(robot.q_upper[j]):.1f}]°"
         )
     q1, fail = resolve_target(robot, q0, q_goal, branch=branch)
@@ -120,15 +126,17 @@ def joint_move(robot, q_start, q_goal, *, branch=None) -> JointPath:
             reason="target unreachable: " + fail.describe(),
             failure=fail,
         )
-    if not robot.within_limits(q1):
-        j = int(np.argmax((q1 < robot.q_lower) | (q1 > robot.q_upper)))
+    j = _outside(robot, q1)
+    if j is not None:
+        # A joint target outside the range is an unreachable target (as a pose whose IK
+        # solutions all lie outside), not bad input: the status says which joint.
         p = tcp_pose(robot, q1)[:3, 3]
         fail = PathFailure(
             "joint_limit",
             1.0,
             p,
             j,
-            f"joint {j + 1} target {np.degrees(q1[j]):.2f}° is outside "
+            f"{joint_label(robot, j)} target {np.degrees(q1[j]):.2f}° is outside its range "
             f"[{np.degrees(robot.q_lower[j]):.1f}, {np.degrees(robot.q_upper[j]):.1f}]°",
         )
         return JointPath(

@@ -32,6 +32,18 @@ from drake6r.transforms import make_pose
 STATUSES = ("ok", "unreachable", "line_infeasible", "zero_length")
 
 
+# rad: joint position limits are hard; only rounding is forgiven (LIN, PTP and retiming alike).
+POSITION_TOLERANCE = 1e-9
+
+
+def joint_label(robot, j: int) -> str:
+    """``"joint 3 (joint_3)"``: the 1-based number and the model's name of 0-based joint ``j``.
+
+    Every user-facing message of the planners names a joint this way.
+    """
+    return f"joint {int(j) + 1} ({robot.joint_names[int(j)]})"
+
+
 # -- SO(3) helpers (numpy, batched) -------------------------------------------
 def so3_log(R) -> np.ndarray:
     """Rotation vector (…, 3), rad, of rotation matrices R (…, 3, 3)."""

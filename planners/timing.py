@@ -6,6 +6,9 @@
 - joint velocity and acceleration limits of the model (with scale factors);
 - a cap on the TCP linear speed (m/s) and angular speed (rad/s), each a
   constraint ``‖J q'(s)‖² ṡ² ≤ v²`` on ``x = ṡ²`` (the weld travel speed);
+- the joint position range of the model: the path must stay inside it (at
+  its samples and on the dense check), otherwise the status is
+  ``"outside_limits"`` naming the joint, its value and where;
 - optionally joint torque limits, ``τ = a(s) s̈ + b(s) ṡ² + c(s)`` from Drake
   inverse dynamics on the plant (gravity included), the plant built once per
   call;
@@ -31,13 +34,14 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from drake6r.errors import InputError
-from planners.paths import JointPath
+from planners.paths import POSITION_TOLERANCE, JointPath, joint_label
 from planners.tcp import tcp_twist
 from planners.trajectory import Trajectory
+from planners.verify import dense_times, position_use
 
 log = logging.getLogger(__name__)
 
-TIMING_STATUSES = ("ok", "infeasible", "invalid_path", "zero_length")
+TIMING_STATUSES = ("ok", "infeasible", "invalid_path", "zero_length", "outside_limits")
 
 
 @dataclass(frozen=True)
@@ -109,6 +113,9 @@ class TimingReport:
     peak_velocity, peak_acceleration : ndarray, shape (6,)
         Peak ``|q̇_j| / v_max_j`` and ``|q̈_j| / a_max_j`` (fractions of the
         *model* limits, before scaling).
+    peak_position : ndarray, shape (6,) or None
+        Peak use of each joint's position range, ``|q_j − mid_j| / half_j``
+        (1 at a limit; see :func:`planners.verify.position_use`).
     peak_torque : ndarray, shape (6,) or None
         Peak ``|τ_j| / τ_max_j`` when torque limits were applied.
     peak_tcp_speed, peak_tcp_angular_speed : float or None
@@ -153,6 +160,7 @@ class TimingReport:
     refinements: int = 0
     worst_excess: float = 0.0
     warnings: tuple[str, ...] = ()
+    peak_position: np.ndarray | None = None
 
     @property
     def shortfalls(self) -> tuple[SlowStretch, ...]:
@@ -166,6 +174,8 @@ class TimingReport:
 
     def summary(self) -> str:
         lines = [f"duration {self.duration:.4f} s, {self.gridpoints} gridpoints"]
+        if self.peak_position is not None:
+            lines.append("peak joint range use     " + " ".join(f"{x:.3f}" for x in self.peak_position))
         lines.append("peak joint velocity use  " + " ".join(f"{x:.3f}" for x in self.peak_velocity))
         lines.append("peak joint accel use     " + " ".join(f"{x:.3f}" for x in self.peak_acceleration))
         if self.peak_torque is not None:
@@ -191,6 +201,8 @@ class TimingResult:
     status : str
         ``"ok"``; ``"infeasible"`` (no parameterization satisfies the limits);
         ``"invalid_path"`` (the path itself has a failed status);
+        ``"outside_limits"`` (the path leaves a joint's position range:
+        ``joint`` and ``s_fail`` say which and where it crosses the limit);
         ``"zero_length"`` (nothing moves: the trajectory holds the start).
     reason : str
         Why, with the location (s, TCP position, joint), when not ok.
@@ -199,7 +211,8 @@ class TimingResult:
         rest); None only when the status says there is none.
     report : TimingReport or None
     s_fail : float or None
-        Path parameter where the parameterization fails.
+        Path parameter where the parameterization fails (for
+        ``"outside_limits"``: where the joint crosses its limit).
     joint : int or None
         0-based joint concerned by the failure, when one is.
     """
@@ -467,6 +480,39 @@ def _refine(grid: np.ndarray, bad_intervals: np.ndarray) -> np.ndarray:
     return np.union1d(grid, mids)
 
 
+def _position_violation(robot, path, s, q) -> TimingResult | None:
+    """``"outside_limits"`` result for the first joint to leave its range along ``s`` (m,), or None.
+
+    ``q`` (m, 6) is the path at ``s``; the crossing is interpolated linearly
+    between the last sample inside and the first outside.
+    """
+    lo, hi = robot.q_lower, robot.q_upper
+    out = (q < lo - POSITION_TOLERANCE) | (q > hi + POSITION_TOLERANCE)
+    if not out.any():
+        return None
+    # Where each joint crosses its limit (linear between the last sample inside and the first
+    # outside); the first crossing along s is reported.
+    cross = np.full(6, np.inf)
+    for jj in np.flatnonzero(out.any(axis=0)):
+        i = int(np.argmax(out[:, jj]))
+        lim = hi[jj] if q[i, jj] > hi[jj] else lo[jj]
+        cross[jj] = s[i]
+        if i > 0 and q[i, jj] != q[i - 1, jj]:
+            f = np.clip((lim - q[i - 1, jj]) / (q[i, jj] - q[i - 1, jj]), 0.0, 1.0)
+            cross[jj] = s[i - 1] + f * (s[i] - s[i - 1])
+    j = int(np.argmin(cross))
+    s_cross = float(cross[j])
+    above = q[int(np.argmax(out[:, j])), j] > hi[j]
+    limit = hi[j] if above else lo[j]
+    k = int(np.argmax(q[:, j] if above else -q[:, j]))
+    reason = (
+        f"{joint_label(robot, j)} leaves its range [{np.degrees(lo[j]):.1f}, {np.degrees(hi[j]):.1f}]°: "
+        f"crosses its {'upper' if above else 'lower'} limit {np.degrees(limit):.1f}° at "
+        f"{_location(robot, path, s_cross)} and reaches {np.degrees(q[k, j]):.2f}° at s = {s[k]:.6g}"
+    )
+    return TimingResult("outside_limits", reason, s_fail=s_cross, joint=j, path=path)
+
+
 def _location(robot, path, s) -> str:
     from drake6r.kinematics import tcp_pose
 
@@ -570,15 +616,19 @@ def retime(
     if with_torques is None:
         with_torques = bool(torque_limits)
 
-    if path.status == "zero_length" or (path.ok and np.all(np.ptp(path.q, axis=0) == 0.0)):
-        q0 = path.q[0] if len(path) else np.zeros(6)
-        z = np.zeros((1, 6))
-        traj = Trajectory([t0], q0[None, :], z, z)
-        return TimingResult("zero_length", "zero-length move: nothing to time", traj, path=path)
+    if path.status == "zero_length":
+        return _hold_still(path, t0)
     if not path.ok:
         return TimingResult(
             "invalid_path", f"the path cannot be followed ({path.status}): {path.reason}", path=path
         )
+    # The position range first: no timing can repair a path outside it.
+    s_chk = dense_times(path.s, verify_per_interval)
+    outside = _position_violation(robot, path, s_chk, path(s_chk))
+    if outside is not None:
+        return outside
+    if np.all(np.ptp(path.q, axis=0) == 0.0):
+        return _hold_still(path, t0)
 
     tau_lim = None
     rp = plant
@@ -630,10 +680,11 @@ def retime(
         prof = res
         # Dense check on the exact motion.
         m = verify_per_interval
-        frac = np.arange(m) / m
-        t_dense = (prof.ts[:-1, None] + frac[None, :] * np.diff(prof.ts)[:, None]).reshape(-1)
-        t_dense = np.append(t_dense, prof.ts[-1])
-        q, qd, qdd, _ = _joint_motion(path, prof, t_dense)
+        t_dense = dense_times(prof.ts, m)
+        q, qd, qdd, s_dense = _joint_motion(path, prof, t_dense)
+        outside = _position_violation(robot, path, s_dense, q)
+        if outside is not None:
+            return outside
         tau = rp.inverse_dynamics(q, qd, qdd) if tau_lim is not None else None
         uses, speed, wspeed = _uses(robot, q, qd, qdd, tau, vlim, alim, tau_lim, v_cap, w_cap)
         worst = np.max([np.max(u) for u in uses.values()], initial=0.0)
@@ -682,6 +733,7 @@ def retime(
         duration=float(prof.ts[-1] - prof.ts[0]),
         peak_velocity=np.max(np.abs(qd), axis=0) / model_v,
         peak_acceleration=np.max(np.abs(qdd), axis=0) / model_a,
+        peak_position=np.max(position_use(robot, q), axis=0),
         peak_torque=(np.max(np.abs(tau), axis=0) / robot.limits.effort) if tau is not None else None,
         peak_tcp_speed=float(np.max(speed) / v_cap) if v_cap is not None else None,
         peak_tcp_angular_speed=float(np.max(wspeed) / w_cap) if w_cap is not None else None,
@@ -718,6 +770,13 @@ def retime(
     tau_o = rp.inverse_dynamics(qo, qdo, qddo) if with_torques else None
     traj = Trajectory(t_out, qo, qdo, qddo, tau_o, source=source)
     return TimingResult("ok", "", traj, report, path=path)
+
+
+def _hold_still(path: JointPath, t0: float) -> TimingResult:
+    q0 = path.q[0] if len(path) else np.zeros(6)
+    z = np.zeros((1, 6))
+    traj = Trajectory([t0], q0[None, :], z, z)
+    return TimingResult("zero_length", "zero-length move: nothing to time", traj, path=path)
 
 
 def _solve(robot, path, grid, vlim, alim, v_cap, w_cap, rp, tau_lim, sd_start, sd_end):

@@ -2,9 +2,10 @@
 
 TOPP-RA enforces its constraints at gridpoints only; this module samples the
 exact trajectory between its samples (``per_interval`` points per interval)
-and measures every limit and the TCP's deviation from the segment it should
-follow.  ``retime`` uses the same measurements for its report; tests and the
-benchmark call :func:`check_motion` directly.
+and measures every limit — the joint position range included — and the TCP's
+deviation from the segment it should follow.  ``retime`` uses the same
+measurements for its report; tests and the benchmark call
+:func:`check_motion` directly.
 """
 
 from __future__ import annotations
@@ -26,6 +27,9 @@ class MotionCheck:
     Attributes
     ----------
     samples : int
+    position : ndarray (6,)
+        Peak use of each joint's position range (:func:`position_use`):
+        above 1 (beyond rounding) the trajectory leaves the range.
     velocity, acceleration : ndarray (6,)
         Peak ``|q̇_j| / v_j`` and ``|q̈_j| / a_j``.
     torque : ndarray (6,) or None
@@ -37,10 +41,11 @@ class MotionCheck:
         Largest distance from the segment (m) and orientation error from the
         slerp orientation (rad), when a segment was given.
     worst : float
-        Largest use of any limit checked.
+        Largest use of any limit checked (position range included).
     """
 
     samples: int
+    position: np.ndarray
     velocity: np.ndarray
     acceleration: np.ndarray
     torque: np.ndarray | None
@@ -51,6 +56,23 @@ class MotionCheck:
     position_deviation: float | None
     orientation_deviation: float | None
     worst: float
+
+
+def position_use(robot, q) -> np.ndarray:
+    """Use of each joint's position range, ``|q_j − mid_j| / half_j`` (…, 6).
+
+    ``mid`` and ``half`` are the centre and half width of ``[q_lower, q_upper]``:
+    the use is 1 on a limit and above 1 outside the range.
+
+    Parameters
+    ----------
+    q : array_like, shape (…, 6)
+        rad.
+    """
+    q = np.asarray(q, dtype=float)
+    mid = 0.5 * (robot.q_upper + robot.q_lower)
+    half = 0.5 * (robot.q_upper - robot.q_lower)
+    return np.abs(q - mid) / half
 
 
 def dense_times(t: np.ndarray, per_interval: int) -> np.ndarray:
@@ -141,9 +163,10 @@ def check_motion(
     )
     t = dense_times(trajectory.t, per_interval)
     q, qd, qdd = trajectory.at(t)
+    pos = np.max(position_use(robot, q), axis=0)
     vel = np.max(np.abs(qd), axis=0) / vlim
     acc = np.max(np.abs(qdd), axis=0) / alim
-    worst = max(np.max(vel), np.max(acc))
+    worst = max(np.max(pos), np.max(vel), np.max(acc))
     torque = None
     if torque_limits is not None:
         if plant is None:
@@ -166,4 +189,17 @@ def check_motion(
     if segment is not None:
         dps, dths = segment_deviation(segment, X_BT)
         dp, dth = float(np.max(dps)), float(np.max(dths))
-    return MotionCheck(t.size, vel, acc, torque, use_v, use_w, speed, wspeed, dp, dth, float(worst))
+    return MotionCheck(
+        samples=t.size,
+        position=pos,
+        velocity=vel,
+        acceleration=acc,
+        torque=torque,
+        tcp_speed=use_v,
+        tcp_angular_speed=use_w,
+        max_tcp_speed=speed,
+        max_tcp_angular_speed=wspeed,
+        position_deviation=dp,
+        orientation_deviation=dth,
+        worst=float(worst),
+    )

@@ -248,6 +248,13 @@ def test_joint_move_failures(robot):
     q_bad[1] = np.radians(80)  # joint 2 range is ±75°
     p = joint_move(robot, Q_SEAM, q_bad)
     assert p.status == "unreachable" and p.failure.kind == "joint_limit" and p.failure.joint == 1
+    assert "joint 2 (joint_2) target 80.00° is outside its range [-75.0, 75.0]°" in p.reason
+    # On the limit (up to rounding) is inside, as for retime; a micro-radian beyond is not.
+    q_edge = Q_SEAM.copy()
+    q_edge[1] = robot.q_upper[1] + 1e-12
+    assert joint_move(robot, Q_SEAM, q_edge).ok
+    q_edge[1] = robot.q_upper[1] + 1e-6
+    assert joint_move(robot, Q_SEAM, q_edge).failure.joint == 1
     with pytest.raises(InputError, match="q_start"):
         joint_move(robot, q_bad, Q_SEAM)
     with pytest.raises(InputError, match="shape"):

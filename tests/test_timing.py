@@ -8,6 +8,7 @@ from drake6r.errors import InputError
 from planners.paths import JointPath
 from planners.tcp import tcp_jacobian
 from planners.timing import Profile, retime
+from planners.trajectory import Trajectory
 from planners.verify import check_motion
 
 SLACK = 1.005  # the issue's bound: no limit exceeded by more than 0.5 % on dense resampling
@@ -243,6 +244,60 @@ def test_statuses_zero_length_and_invalid(hk6r_module):
     failed = JointPath([0.0], [q], status="unreachable", reason="goal out of reach")
     res = retime(robot, failed)
     assert res.status == "invalid_path" and "out of reach" in res.reason
+
+
+def test_path_outside_position_limits_is_a_status(hk6r_module):
+    # Every joint +5 rad from q0: joint 3 (100° start, +130° limit) leaves its range first,
+    # at s = 30° / 5 rad on this straight joint path, and ends at 100° + 5 rad.
+    robot = hk6r_module
+    q0 = np.radians([0, 20, 100, 0, 60, 0])
+    res = retime(robot, JointPath(np.array([0.0, 1.0]), np.stack([q0, q0 + 5])))
+    assert res.status == "outside_limits" and not res.ok
+    assert res.trajectory is None
+    assert res.joint == 2
+    assert res.s_fail == pytest.approx(np.radians(30) / 5, rel=1e-9)
+    assert "joint 3 (joint_3)" in res.reason
+    assert f"{np.degrees(q0[2] + 5):.2f}°" in res.reason  # the value reached
+    assert "upper limit 130.0°" in res.reason and "s = 0.10472" in res.reason
+
+
+def test_spline_leaving_the_range_between_samples(hk6r_module):
+    # Samples all inside joint 3's range (±130°), but the cubic spline bulges past 130° between them.
+    robot = hk6r_module
+    s = np.linspace(0.0, 1.0, 5)
+    q = np.tile(np.radians([0, 20, 100, 0, 60, 0]), (5, 1))
+    q[:, 0] = np.radians([0, 10, 20, 30, 40])
+    q[:, 2] = np.radians([110, 129.5, 129.5, 110, 90])
+    path = JointPath(s, q)
+    assert robot.within_limits(path.q).all()
+    fine = np.linspace(0.0, 1.0, 200001)
+    over = path(fine)[:, 2] > robot.q_upper[2]
+    assert over.any()  # the premise: the spline does leave the range
+    res = retime(robot, path)
+    assert res.status == "outside_limits" and res.joint == 2, res.reason
+    # Located within one dense-check interval (10 per sample interval) of the true crossing.
+    assert res.s_fail == pytest.approx(fine[np.argmax(over)], abs=0.25 / 10)
+    assert "joint 3 (joint_3)" in res.reason
+
+
+def test_position_limit_use_in_report_and_check(hk6r_module):
+    robot = hk6r_module
+    q0 = np.radians([0, 20, 100, 0, 60, 0])
+    q1 = np.radians([60, -10, 60, 90, -30, 120])
+    res = retime(robot, JointPath([0.0, 1.0], [q0, q1]))
+    assert res.ok
+    # A straight joint path: the peak |q_j| is at an end; hk6r's ranges are symmetric.
+    expected = np.maximum(np.abs(q0), np.abs(q1)) / robot.q_upper
+    np.testing.assert_allclose(res.report.peak_position, expected, rtol=1e-9)
+    chk = check_motion(robot, res.trajectory)
+    np.testing.assert_allclose(chk.position, expected, rtol=1e-9)
+    assert chk.worst <= SLACK
+    # A trajectory taken outside the range (not by retime) shows it; slow, so that the range is its worst.
+    z = np.zeros((2, 6))
+    outside = Trajectory([0.0, 100.0], np.stack([q0, q0 + 5]), z, z)
+    chk = check_motion(robot, outside)
+    assert chk.position[2] == pytest.approx((q0[2] + 5) / robot.q_upper[2], rel=1e-9)
+    assert chk.worst == pytest.approx(np.max((np.abs(q0 + 5)) / robot.q_upper), rel=1e-9)
 
 
 def test_bad_options_raise(hk6r_module):
