@@ -21,7 +21,7 @@ returns them), or in ``work_frame`` when one is given::
       name?: str
       xyz_mm: [x, y, z]          # TCP in the flange frame
       rpy_deg: [r, p, y]
-      mass_kg?: float
+      mass_kg?: float            # >= 0
       com_mm?: [x, y, z]
     base?:                       # robot base in the world (display, simulation)
       xyz_mm: [x, y, z]
@@ -96,9 +96,10 @@ def _vec(n: int, *, default=MISSING, positive: bool = False):
     return field(metadata={"len": n, "positive": positive}, **kw)
 
 
-def _num(default=MISSING, *, positive: bool = False, fraction: bool = False):
+def _num(default=MISSING, *, positive: bool = False, nonnegative: bool = False, fraction: bool = False):
+    """A number field, checked on load: ``positive`` > 0, ``nonnegative`` >= 0, ``fraction`` in (0, 1]."""
     kw = {} if default is MISSING else {"default": default}
-    return field(metadata={"positive": positive, "fraction": fraction}, **kw)
+    return field(metadata={"positive": positive, "nonnegative": nonnegative, "fraction": fraction}, **kw)
 
 
 @dataclass(frozen=True)
@@ -122,7 +123,7 @@ class ToolSpec:
     xyz_mm: tuple = _vec(3)
     rpy_deg: tuple = _vec(3)
     name: str = "tool"
-    mass_kg: float = _num(0.0)
+    mass_kg: float = _num(0.0, nonnegative=True)
     com_mm: tuple = _vec(3, default=(0.0, 0.0, 0.0))
 
 
@@ -329,6 +330,8 @@ def _value(tp, f, node: _Node, key: str, source: str):
         x = _number(v, at)
         if meta.get("positive") and not x > 0:
             raise InputError(f"{at}: expected a value > 0, got {x!r}")
+        if meta.get("nonnegative") and not x >= 0:
+            raise InputError(f"{at}: expected a value >= 0, got {x!r}")
         if meta.get("fraction") and not 0 < x <= 1:
             raise InputError(f"{at}: expected a fraction in (0, 1], got {x!r}")
         return x

@@ -103,10 +103,12 @@ def test_tool_and_base_overrides(tmp_path):
         ("robot: hk6r\nstart_deg: [0, 0, 0, 0, 0, 0\nmoves: []\n", ["not valid YAML", "line"]),
         ("", ["empty"]),
         ("- just\n- a list\n", ["expected a mapping"]),
+        (MINIMAL + "tool:\n  xyz_mm: [0, 0, 200]\n  rpy_deg: [0, 0, 0]\n  mass_kg: -1.5\n",
+         ["line 10", "tool.mass_kg", "expected a value >= 0", "-1.5"]),
     ],
     ids=["unknown-top-key", "unknown-move-key", "wrong-type", "wrong-length", "missing-key", "unknown-robot",
          "start-outside-limits", "unknown-move-type", "ptp-two-targets", "lin-to-joints", "scale-range",
-         "duplicate-key", "no-moves", "malformed-yaml", "empty", "not-a-mapping"],
+         "duplicate-key", "no-moves", "malformed-yaml", "empty", "not-a-mapping", "negative-tool-mass"],
 )
 def test_bad_job_files_name_file_move_and_key(tmp_path, text, expected):
     path = write(tmp_path, text)
