@@ -35,7 +35,15 @@ import numpy as np
 from drake6r.errors import InputError
 from drake6r.kinematics import tcp_pose
 from drake6r.transforms import check_joints, check_pose, pose_error
-from planners.paths import POSITION_TOLERANCE, JointPath, LineSegment, PathFailure, joint_label
+from planners.paths import (
+    POSITION_TOLERANCE,
+    JointPath,
+    LineSegment,
+    PathFailure,
+    check_count,
+    check_real,
+    joint_label,
+)
 
 log = logging.getLogger(__name__)
 
@@ -210,8 +218,8 @@ def line(
         ("angle_step", angle_step),
         ("max_joint_step", max_joint_step),
     ):
-        if not np.isfinite(v) or v <= 0:
-            raise InputError(f"line: expected {name} > 0, got {v!r}")
+        check_real("line", v, f"{name} > 0", lambda x: x > 0)
+    max_refinements = check_count("line", max_refinements, "max_refinements", 0)
     if not (branch in ("keep", "min_motion") or (isinstance(branch, int | np.integer) and 0 <= branch < 8)):
         raise InputError(f"line: expected branch 'keep', 'min_motion' or a slot 0..7, got {branch!r}")
     bad = (q0 < robot.q_lower - POSITION_TOLERANCE) | (q0 > robot.q_upper + POSITION_TOLERANCE)
@@ -228,7 +236,7 @@ def line(
             f"{np.degrees(dth):.4f}° off (tolerance {1000 * tolerance:.4g} mm, "
             f"{np.degrees(angle_tolerance):.4g}°)"
         )
-    w = np.ones(6) if weights is None else np.asarray(weights, dtype=float)
+    w = np.ones(6) if weights is None else _weights(robot, weights)
     seg = LineSegment(X0, X1)
     common = dict(kind="line", segment=seg, tolerance=(float(tolerance), float(angle_tolerance)))
 
@@ -382,6 +390,23 @@ def line(
             val = dist[i, k] if k == 0 else np.degrees(dist[i, k])
             warnings.append(f"passes {val:.3g} {unit} from the {name} singularity at s = {ss[i]:.4g}")
     return JointPath(ss, qq, X_BT=XX, branch=bb, warnings=tuple(warnings), **common)
+
+
+def _weights(robot, weights) -> np.ndarray:
+    """Joint weights (6,) of the min_motion cost: finite and ≥ 0; InputError naming the joint otherwise."""
+    try:
+        w = np.array(weights, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError(f"line: expected weights as 6 numbers ≥ 0, got {weights!r}") from None
+    if w.shape != (6,):
+        raise InputError(f"line: expected weights of shape (6,), got shape {w.shape}")
+    bad = np.flatnonzero(~(np.isfinite(w) & (w >= 0)))
+    if bad.size:
+        j = int(bad[0])
+        raise InputError(
+            f"line: expected weights ≥ 0 for every joint, got {w[j]} for {joint_label(robot, j)}"
+        )
+    return w
 
 
 def _with_position_of(X0, X1):

@@ -14,7 +14,7 @@ import numpy as np
 
 from drake6r.errors import InputError
 from drake6r.transforms import check_joints
-from planners.paths import JointPath
+from planners.paths import JointPath, check_real
 from planners.timing import TimingResult, retime
 from planners.trajectory import Trajectory
 
@@ -29,6 +29,19 @@ _LINE_OPTIONS = {
     "max_refinements",
 }
 _JOINT_OPTIONS = {"branch"}
+
+
+def _check_timing_keys(where: str, timing: dict):
+    """Unknown retime options raise here, naming them (t0 and plant belong to the chain)."""
+    import inspect
+
+    params = inspect.signature(retime).parameters
+    allowed = {k for k, p in params.items() if p.kind is p.KEYWORD_ONLY} - {"t0", "plant"}
+    unknown = set(timing) - allowed
+    if unknown:
+        raise InputError(
+            f"{where}: unknown timing option(s) {sorted(unknown)}; expected some of {sorted(allowed)}"
+        )
 
 
 @dataclass(frozen=True)
@@ -68,8 +81,8 @@ class Move:
                 f"Move {self.name!r}: unknown {self.kind} option(s) {sorted(unknown)}; "
                 f"expected some of {sorted(allowed)}"
             )
-        if not np.isfinite(self.dwell) or self.dwell < 0:
-            raise InputError(f"Move {self.name!r}: expected dwell ≥ 0 s, got {self.dwell!r}")
+        check_real(f"Move {self.name!r}", self.dwell, "dwell ≥ 0 s", lambda x: x >= 0)
+        _check_timing_keys(f"Move {self.name!r}", self.timing)
 
 
 def ptp(target, *, name: str = "", dwell: float = 0.0, branch=None, **timing) -> Move:
@@ -210,7 +223,9 @@ def chain_moves(robot, moves, q_start, *, t0: float = 0.0, **timing) -> ChainRes
     moves = list(moves)
     if not moves:
         raise InputError("chain_moves: expected at least one move")
+    t0 = check_real("chain_moves", t0, "t0 as a finite start time, s")
     plant = timing.pop("plant", None)
+    _check_timing_keys("chain_moves", timing)
     if plant is None and (
         timing.get("torque_limits")
         or any(isinstance(m, Move) and m.timing.get("torque_limits") for m in moves)

@@ -44,6 +44,31 @@ def joint_label(robot, j: int) -> str:
     return f"joint {int(j) + 1} ({robot.joint_names[int(j)]})"
 
 
+def check_real(fn: str, value, expected: str, ok=lambda v: True) -> float:
+    """``float(value)`` when it is a finite number with ``ok(value)``.
+
+    Raises
+    ------
+    InputError
+        ``"<fn>: expected <expected>, got <value>"`` otherwise (NaN, inf,
+        booleans, strings and arrays included), so that no bad option value
+        reaches TOPP-RA or Drake.
+    """
+    try:
+        v = np.nan if isinstance(value, str | bytes) else float(value)
+    except (TypeError, ValueError):
+        v = np.nan
+    if isinstance(value, bool | np.bool_) or not np.isfinite(v) or not ok(v):
+        raise InputError(f"{fn}: expected {expected}, got {value!r}")
+    return v
+
+
+def check_count(fn: str, value, name: str, minimum: int) -> int:
+    """``int(value)`` when it is a whole number ≥ ``minimum``, else InputError naming ``name``."""
+    v = check_real(fn, value, f"{name} as a whole number ≥ {minimum}", lambda v: v == int(v) and v >= minimum)
+    return int(v)
+
+
 # -- SO(3) helpers (numpy, batched) -------------------------------------------
 def so3_log(R) -> np.ndarray:
     """Rotation vector (…, 3), rad, of rotation matrices R (…, 3, 3)."""

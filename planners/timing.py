@@ -34,7 +34,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from drake6r.errors import InputError
-from planners.paths import POSITION_TOLERANCE, JointPath, joint_label
+from planners.paths import POSITION_TOLERANCE, JointPath, check_count, check_real, joint_label
 from planners.tcp import tcp_twist
 from planners.trajectory import Trajectory
 from planners.verify import dense_times, position_use
@@ -348,20 +348,41 @@ class _ToppraPath:
 
 
 # -- limits and dense checks ---------------------------------------------------
-def _scaled_limits(robot, velocity_scale, acceleration_scale):
-    for name, v in (("velocity_scale", velocity_scale), ("acceleration_scale", acceleration_scale)):
-        if not np.isfinite(v) or v <= 0.0 or v > 1.0:
-            raise InputError(f"retime: expected 0 < {name} ≤ 1, got {v!r}")
-    return robot.limits.velocity * velocity_scale, robot.limits.acceleration * acceleration_scale
+def _scale(name, v) -> float:
+    return check_real("retime", v, f"0 < {name} ≤ 1 (a fraction of the model's limits)", lambda x: 0 < x <= 1)
 
 
-def _check_cap(name, v):
+def _check_cap(name, v, unit):
     if v is None:
         return None
-    v = float(v)
-    if not np.isfinite(v) or v <= 0.0:
-        raise InputError(f"retime: expected {name} > 0 (or None for no cap), got {v!r}")
-    return v
+    return check_real("retime", v, f"{name} > 0 {unit} (or None for no cap)", lambda x: x > 0)
+
+
+def _grid_option(gridpoints):
+    """None, a number of intervals (int), or a finite strictly increasing grid (k,); InputError otherwise."""
+    if gridpoints is None:
+        return None
+    if np.ndim(gridpoints) == 0:
+        return check_count("retime", gridpoints, "gridpoints (number of intervals)", 2)
+    try:
+        grid = np.array(gridpoints, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError(f"retime: expected gridpoints as s values (k,), got {gridpoints!r}") from None
+    if grid.ndim != 1 or grid.size < 3:
+        raise InputError(
+            f"retime: expected gridpoints as an array (k,) of k ≥ 3 s values, got shape {grid.shape}"
+        )
+    bad = np.flatnonzero(~np.isfinite(grid))
+    if bad.size:
+        raise InputError(f"retime: expected finite gridpoints, got gridpoints[{bad[0]}] = {grid[bad[0]]}")
+    down = np.flatnonzero(np.diff(grid) <= 0)
+    if down.size:
+        i = int(down[0])
+        raise InputError(
+            f"retime: expected strictly increasing gridpoints, got gridpoints[{i + 1}] = {grid[i + 1]} "
+            f"≤ gridpoints[{i}] = {grid[i]}"
+        )
+    return grid
 
 
 def _uses(robot, q, qd, qdd, tau, vlim, alim, tau_lim, v_cap, w_cap):
@@ -600,19 +621,36 @@ def retime(
     Raises
     ------
     InputError
-        Bad options (non-positive caps or scales, negative end speeds, a grid
-        that does not span the path).
+        Bad options, before any work: non-finite values anywhere (NaN, inf),
+        caps ≤ 0, scales outside (0, 1], negative end speeds, a grid not
+        strictly increasing or not spanning the path's s range, dt ≤ 0,
+        counts that are not whole numbers in range.
     """
     if not isinstance(path, JointPath):
         raise InputError(f"retime: expected a JointPath, got {type(path).__name__}")
-    vlim, alim = _scaled_limits(robot, float(velocity_scale), float(acceleration_scale))
-    v_cap = _check_cap("tcp_speed", tcp_speed)
-    w_cap = _check_cap("tcp_angular_speed", tcp_angular_speed)
-    for name, v in (("sd_start", sd_start), ("sd_end", sd_end)):
-        if not np.isfinite(v) or v < 0:
-            raise InputError(f"retime: expected {name} ≥ 0 (path speed at the end), got {v!r}")
-    if verify_per_interval < 1:
-        raise InputError(f"retime: expected verify_per_interval ≥ 1, got {verify_per_interval}")
+    # Every option is checked before any work: no NaN may reach TOPP-RA or Drake.
+    vlim = robot.limits.velocity * _scale("velocity_scale", velocity_scale)
+    alim = robot.limits.acceleration * _scale("acceleration_scale", acceleration_scale)
+    torque_scale = _scale("torque_scale", torque_scale)
+    v_cap = _check_cap("tcp_speed", tcp_speed, "m/s")
+    w_cap = _check_cap("tcp_angular_speed", tcp_angular_speed, "rad/s")
+    sd_start, sd_end = (
+        check_real("retime", v, f"{name} ≥ 0 (path speed ṡ at the {end}; 0 = at rest)", lambda x: x >= 0)
+        for name, v, end in (("sd_start", sd_start, "start"), ("sd_end", sd_end, "end"))
+    )
+    grid_opt = _grid_option(gridpoints)
+    if dt is not None:
+        dt = check_real("retime", dt, "dt > 0 s (sample period) or None", lambda x: x > 0)
+    t0 = check_real("retime", t0, "t0 as a finite start time, s")
+    verify_per_interval = check_count("retime", verify_per_interval, "verify_per_interval", 1)
+    verify_tolerance = check_real(
+        "retime", verify_tolerance, "verify_tolerance ≥ 0 (a fraction)", lambda x: x >= 0
+    )
+    max_refinements = check_count("retime", max_refinements, "max_refinements", 0)
+    max_gridpoints = check_count("retime", max_gridpoints, "max_gridpoints", 2)
+    slow_tolerance = check_real(
+        "retime", slow_tolerance, "0 ≤ slow_tolerance < 1 (a fraction)", lambda x: 0 <= x < 1
+    )
     if with_torques is None:
         with_torques = bool(torque_limits)
 
@@ -633,31 +671,23 @@ def retime(
     tau_lim = None
     rp = plant
     if torque_limits or with_torques:
-        if not np.isfinite(torque_scale) or torque_scale <= 0 or torque_scale > 1:
-            raise InputError(f"retime: expected 0 < torque_scale ≤ 1, got {torque_scale!r}")
         if rp is None:
             from drake6r.plant import build_plant
 
             rp = build_plant(robot, collision=False)
         tau_lim = robot.limits.effort * torque_scale if torque_limits else None
 
-    if gridpoints is None:
-        grid = _initial_grid(path, 100, int(max_gridpoints))
-    elif np.ndim(gridpoints) == 0:
-        n = int(gridpoints)
-        if n < 2:
-            raise InputError(f"retime: expected at least 2 gridpoint intervals, got {n}")
-        grid = np.linspace(path.s_start, path.s_end, n + 1)
+    if grid_opt is None:
+        grid = _initial_grid(path, 100, max_gridpoints)
+    elif isinstance(grid_opt, int):
+        grid = np.linspace(path.s_start, path.s_end, grid_opt + 1)
     else:
-        grid = np.asarray(gridpoints, dtype=float)
-        if grid.ndim != 1 or grid.size < 3 or np.any(np.diff(grid) <= 0):
-            raise InputError("retime: gridpoints must be an increasing array of at least 3 s values")
+        grid = grid_opt
         if abs(grid[0] - path.s_start) > 1e-12 or abs(grid[-1] - path.s_end) > 1e-12:
             raise InputError(
-                f"retime: gridpoints must span the path [{path.s_start}, {path.s_end}], "
-                f"got [{grid[0]}, {grid[-1]}]"
+                f"retime: expected gridpoints that span the path's s range [{path.s_start}, {path.s_end}] "
+                f"from end to end, got [{grid[0]}, {grid[-1]}]"
             )
-        grid = grid.copy()
         grid[0], grid[-1] = path.s_start, path.s_end
 
     refinements = 0
@@ -759,9 +789,6 @@ def retime(
 
     t_out = prof.ts
     if dt is not None:
-        dt = float(dt)
-        if not np.isfinite(dt) or dt <= 0:
-            raise InputError(f"retime: expected dt > 0 s, got {dt!r}")
         k = int(np.floor((prof.ts[-1] - prof.ts[0]) / dt + 1e-9))
         t_out = prof.ts[0] + dt * np.arange(k + 1)
         if prof.ts[-1] - t_out[-1] > 1e-9:

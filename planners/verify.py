@@ -16,7 +16,7 @@ import numpy as np
 
 from drake6r.errors import InputError
 from drake6r.kinematics import tcp_pose
-from planners.paths import LineSegment, so3_exp
+from planners.paths import LineSegment, check_count, check_real, joint_label, so3_exp
 from planners.tcp import tcp_twist
 
 
@@ -119,6 +119,26 @@ def segment_deviation(segment: LineSegment, X_BT: np.ndarray) -> tuple[np.ndarra
     return dp, np.arccos(cos)
 
 
+def _limits(robot, name, values, default, unit):
+    """Limits (6,) > 0 and finite, the default when None; InputError naming the joint otherwise."""
+    if values is None:
+        return default
+    try:
+        v = np.array(values, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError(f"check_motion: expected {name} as 6 values in {unit}, got {values!r}") from None
+    if v.shape != (6,):
+        raise InputError(f"check_motion: expected {name} of shape (6,) in {unit}, got shape {v.shape}")
+    bad = np.flatnonzero(~(np.isfinite(v) & (v > 0)))
+    if bad.size:
+        j = int(bad[0])
+        raise InputError(
+            f"check_motion: expected {name} > 0 {unit} for every joint, "
+            f"got {v[j]} for {joint_label(robot, j)}"
+        )
+    return v
+
+
 def check_motion(
     robot,
     trajectory,
@@ -155,12 +175,14 @@ def check_motion(
     -------
     MotionCheck
     """
-    if per_interval < 1:
-        raise InputError(f"check_motion: expected per_interval ≥ 1, got {per_interval}")
-    vlim = robot.limits.velocity if velocity_limits is None else np.asarray(velocity_limits, float)
-    alim = (
-        robot.limits.acceleration if acceleration_limits is None else np.asarray(acceleration_limits, float)
-    )
+    per_interval = check_count("check_motion", per_interval, "per_interval", 1)
+    vlim = _limits(robot, "velocity_limits", velocity_limits, robot.limits.velocity, "rad/s")
+    alim = _limits(robot, "acceleration_limits", acceleration_limits, robot.limits.acceleration, "rad/s²")
+    tau_lim = _limits(robot, "torque_limits", torque_limits, None, "N·m")
+    caps = (("tcp_speed", tcp_speed, "m/s"), ("tcp_angular_speed", tcp_angular_speed, "rad/s"))
+    for name, cap, unit in caps:
+        if cap is not None:
+            check_real("check_motion", cap, f"{name} > 0 {unit} (or None)", lambda x: x > 0)
     t = dense_times(trajectory.t, per_interval)
     q, qd, qdd = trajectory.at(t)
     pos = np.max(position_use(robot, q), axis=0)
@@ -174,7 +196,7 @@ def check_motion(
 
             plant = build_plant(robot, collision=False)
         tau = plant.inverse_dynamics(q, qd, qdd)
-        torque = np.max(np.abs(tau), axis=0) / np.asarray(torque_limits, float)
+        torque = np.max(np.abs(tau), axis=0) / tau_lim
         worst = max(worst, np.max(torque))
     X_BT = tcp_pose(robot, q)
     omega, v = tcp_twist(robot, q, qd, X_BT=X_BT)

@@ -88,6 +88,22 @@ def test_chain_of_paths_and_zero_length(robot):
         lin(np.eye(4), plan={"speed": 1})
 
 
+def test_chain_bad_options_raise(robot):
+    X0, _ = _seam_poses(robot)
+    with pytest.raises(InputError, match="t0 as a finite start time"):
+        chain_moves(robot, [ptp(X0)], Q_HOME, t0=np.nan)
+    with pytest.raises(InputError, match=r"unknown timing option\(s\) \['speed'\]"):
+        chain_moves(robot, [ptp(X0)], Q_HOME, speed=0.01)
+    with pytest.raises(InputError, match=r"Move 'seam': unknown timing option\(s\) \['t0'\]"):
+        lin(X0, name="seam", t0=1.0)
+    with pytest.raises(InputError, match="dwell ≥ 0 s"):
+        ptp(X0, dwell=np.nan)
+    # Option values reach retime's checks through the chain.
+    with pytest.raises(InputError, match="tcp_speed > 0"):
+        chain_moves(robot, [ptp(X0), lin(X0 @ drake6r.transforms.translation(0, 0.05, 0), tcp_speed=np.nan)],
+                    Q_HOME)
+
+
 def test_concatenate_dispatches_exactly():
     z = np.zeros((2, 6))
     a = Trajectory([0.0, 1.0], np.stack([np.zeros(6), np.ones(6)]), z + 1.0, z)

@@ -206,6 +206,18 @@ def test_bad_input_raises(robot):
         line(robot, X0, bad, q0)
     with pytest.raises(InputError, match="branch"):
         line(robot, X0, X1, q0, branch="sideways")
+    with pytest.raises(InputError, match="step > 0"):
+        line(robot, X0, X1, q0, step=np.nan)
+    with pytest.raises(InputError, match="angle_tolerance > 0"):
+        line(robot, X0, X1, q0, angle_tolerance="small")
+    w = np.ones(6)
+    w[2] = np.nan
+    with pytest.raises(InputError, match=r"weights ≥ 0 for every joint, got nan for joint 3 \(joint_3\)"):
+        line(robot, X0, X1, q0, branch="min_motion", weights=w)
+    with pytest.raises(InputError, match=r"weights of shape \(6,\)"):
+        line(robot, X0, X1, q0, branch="min_motion", weights=[1, 1])
+    with pytest.raises(InputError, match="max_refinements as a whole number ≥ 0"):
+        line(robot, X0, X1, q0, max_refinements=np.nan)
 
 
 def test_unreachable_goal(robot):

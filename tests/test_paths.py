@@ -80,3 +80,16 @@ def test_joint_path_validation():
     assert not failed.ok
     with pytest.raises(InputError, match="cannot be evaluated"):
         failed(0.0)
+
+
+def test_option_checks_refuse_non_numbers():
+    from planners.paths import check_count, check_real
+
+    assert check_real("f", np.float32(0.5), "x > 0", lambda x: x > 0) == 0.5
+    for bad in (np.nan, np.inf, -np.inf, True, "0.5", None, np.ones(2)):
+        with pytest.raises(InputError, match=r"^f: expected x > 0, got "):
+            check_real("f", bad, "x > 0", lambda x: x > 0)
+    assert check_count("f", 3.0, "n", 1) == 3 and check_count("f", np.int64(1), "n", 1) == 1
+    for bad in (0, 2.5, np.nan, False):
+        with pytest.raises(InputError, match="n as a whole number ≥ 1"):
+            check_count("f", bad, "n", 1)

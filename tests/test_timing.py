@@ -315,6 +315,74 @@ def test_bad_options_raise(hk6r_module):
         retime(robot, path, gridpoints=np.linspace(0, 0.5, 10))
 
 
+@pytest.mark.parametrize(
+    ("option", "value", "match"),
+    [
+        ("gridpoints", [0.0, np.nan, 1.0], r"finite gridpoints, got gridpoints\[1\] = nan"),
+        ("gridpoints", [0.0, 0.6, 0.4, 1.0], r"strictly increasing gridpoints"),
+        ("gridpoints", [0.0, 0.5, 1.5], r"gridpoints that span the path's s range \[0.0, 1.0\]"),
+        ("gridpoints", [-0.5, 0.5, 1.0], r"gridpoints that span"),
+        ("gridpoints", np.nan, r"gridpoints \(number of intervals\) as a whole number ≥ 2"),
+        ("gridpoints", 1, r"gridpoints \(number of intervals\)"),
+        ("gridpoints", 10.5, r"gridpoints \(number of intervals\)"),
+        ("gridpoints", [[0.0, 1.0]], r"gridpoints as an array \(k,\)"),
+        ("velocity_scale", np.nan, r"0 < velocity_scale ≤ 1"),
+        ("acceleration_scale", np.inf, r"0 < acceleration_scale ≤ 1"),
+        ("acceleration_scale", -0.5, r"0 < acceleration_scale ≤ 1"),
+        ("torque_scale", np.nan, r"0 < torque_scale ≤ 1"),
+        ("tcp_speed", np.nan, r"tcp_speed > 0 m/s"),
+        ("tcp_speed", np.inf, r"tcp_speed > 0 m/s"),
+        ("tcp_angular_speed", -1.0, r"tcp_angular_speed > 0 rad/s"),
+        ("tcp_speed", "fast", r"tcp_speed > 0 m/s"),
+        ("sd_start", np.inf, r"sd_start ≥ 0"),
+        ("sd_end", np.nan, r"sd_end ≥ 0"),
+        ("sd_end", -0.1, r"sd_end ≥ 0"),
+        ("dt", 0.0, r"dt > 0 s"),
+        ("dt", np.nan, r"dt > 0 s"),
+        ("dt", -0.004, r"dt > 0 s"),
+        ("t0", np.nan, r"t0 as a finite start time"),
+        ("verify_per_interval", 0, r"verify_per_interval as a whole number ≥ 1"),
+        ("verify_per_interval", np.nan, r"verify_per_interval"),
+        ("verify_tolerance", np.nan, r"verify_tolerance ≥ 0"),
+        ("max_refinements", -1, r"max_refinements as a whole number ≥ 0"),
+        ("max_gridpoints", np.inf, r"max_gridpoints"),
+        ("slow_tolerance", 1.0, r"0 ≤ slow_tolerance < 1"),
+    ],
+)
+def test_bad_option_values_raise_naming_the_option(hk6r_module, option, value, match):
+    with pytest.raises(InputError, match=match):
+        retime(hk6r_module, _curved_path(hk6r_module), **{option: value})
+
+
+def test_bad_options_raise_before_any_work(hk6r_module):
+    # Checked even when the path needs no timing (zero length) or cannot be followed.
+    robot = hk6r_module
+    q = np.radians([0, 20, 100, 0, 60, 0])
+    for path in (JointPath([0.0, 1.0], [q, q]), JointPath([0.0], [q], status="unreachable")):
+        with pytest.raises(InputError, match="dt > 0"):
+            retime(robot, path, dt=0.0)
+        with pytest.raises(InputError, match="finite gridpoints"):
+            retime(robot, path, gridpoints=[0.0, np.nan, 1.0])
+
+
+def test_check_motion_bad_options_raise(hk6r_module):
+    robot = hk6r_module
+    q0, q1 = np.radians([0, 20, 100, 0, 60, 0]), np.radians([10, 10, 90, 10, 50, 10])
+    tr = retime(robot, JointPath([0.0, 1.0], [q0, q1])).trajectory
+    bad_v = robot.limits.velocity.copy()
+    bad_v[3] = np.nan
+    with pytest.raises(InputError, match=r"velocity_limits > 0 rad/s for every joint, got nan for joint 4"):
+        check_motion(robot, tr, velocity_limits=bad_v)
+    with pytest.raises(InputError, match=r"acceleration_limits of shape \(6,\)"):
+        check_motion(robot, tr, acceleration_limits=np.ones(5))
+    with pytest.raises(InputError, match=r"torque_limits > 0 N·m for every joint, got 0.0 for joint 1"):
+        check_motion(robot, tr, torque_limits=np.zeros(6))
+    with pytest.raises(InputError, match="tcp_speed > 0"):
+        check_motion(robot, tr, tcp_speed=np.nan)
+    with pytest.raises(InputError, match="per_interval"):
+        check_motion(robot, tr, per_interval=2.5)
+
+
 def test_fast_dh_tcp_poses_match_fk(hk6r_module, rng):
     from conftest import random_configurations
 
