@@ -42,7 +42,9 @@ returns them), or in ``work_frame`` when one is given::
         joints_deg: [6]          # either joints ...
         xyz_mm: [3]              # ... or a TCP pose (IK nearest the current joints)
         rpy_deg: [3]
-        branch?: str             # IK branch label for a pose target, e.g. "front/up/noflip"
+        branch?: str             # IK branch of a pose target: a drake6r.ik.BRANCH_LABELS label,
+                                 # "front, elbow up, no flip", or short "front/up/noflip"
+                                 # (shoulder front|back / elbow up|down / wrist noflip|flip)
         velocity_scale?: float   # per-move scale, times the job's
         acceleration_scale?: float
         dwell_s?: 0.0            # hold still after the move (e.g. arc ignition), s
@@ -64,6 +66,7 @@ out of reach is not an input error but a planning outcome: the
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import math
 import types
@@ -363,6 +366,8 @@ def _check_move(move: Move, at: str) -> Move:
                                  "scale a ptp move with velocity_scale")
         if move.branch is not None and move.joints_deg is not None:
             raise InputError(f"{at}: branch: applies to a pose target, not to joints_deg")
+        if move.branch is not None:
+            move = dataclasses.replace(move, branch=_branch_label(move.branch, at))
     else:
         if move.joints_deg is not None:
             raise InputError(f"{at}: joints_deg: a lin move goes to a pose (xyz_mm and/or rpy_deg)")
@@ -373,6 +378,36 @@ def _check_move(move: Move, at: str) -> Move:
     if move.dwell_s < 0:
         raise InputError(f"{at}: dwell_s: expected a time >= 0 s, got {move.dwell_s!r}")
     return move
+
+
+#: Words of the short branch form ``"front/up/noflip"``: shoulder, elbow, wrist, index = its
+#: value in :data:`drake6r.ik.BRANCHES`.
+SHORT_BRANCH_WORDS = (("front", "back"), ("up", "down"), ("noflip", "flip"))
+
+
+def _branch_label(branch: str, at: str) -> str:
+    """The :data:`~drake6r.ik.BRANCH_LABELS` label of a move's ``branch`` (full label or short form).
+
+    The full label is checked by the planner's own parser
+    (:func:`planners.joint_moves._branch_slot`), so what loads is what plans.
+    """
+    from drake6r.ik import BRANCH_LABELS, BRANCHES
+    from planners.joint_moves import _branch_slot
+
+    words = [w.strip().replace(" ", "").replace("-", "") for w in branch.lower().split("/")]
+    if len(words) == 3 and all(w in ws for w, ws in zip(words, SHORT_BRANCH_WORDS, strict=True)):
+        code = [ws.index(w) for w, ws in zip(words, SHORT_BRANCH_WORDS, strict=True)]
+        slot = int(np.flatnonzero((BRANCHES == code).all(axis=1))[0])
+    else:
+        try:
+            slot = _branch_slot(branch)
+        except InputError:
+            raise InputError(
+                f"{at}: branch: expected one of {', '.join(repr(b) for b in BRANCH_LABELS)} or the short "
+                f"form shoulder/elbow/wrist (front|back / up|down / noflip|flip, e.g. 'front/up/noflip'), "
+                f"got {branch!r}"
+            ) from None
+    return BRANCH_LABELS[slot]
 
 
 def job_from_dict(data: dict, *, source: str = "<dict>", base_dir=None) -> Job:
@@ -698,6 +733,4 @@ def run_job(job: Job, *, with_torques: bool = True) -> JobResult:
 
 
 def _with_tau(trajectory, tau):
-    import dataclasses
-
     return dataclasses.replace(trajectory, tau=tau)

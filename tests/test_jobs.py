@@ -274,3 +274,61 @@ def test_robot_model_file_relative_to_the_job(tmp_path):
     (tmp_path / "cells" / "my_arm.yaml").write_text(resolve_model_path("hk6r").read_text())
     path = write(tmp_path / "cells", MINIMAL.replace("robot: hk6r", "robot: my_arm.yaml"))
     assert load_job(path).robot.name == "hk6r"
+
+
+POSE_MOVE = """\
+  - type: ptp
+    name: to pose
+    xyz_mm: [900, 300, 900]
+    rpy_deg: [180, 0, 0]
+    branch: {branch}
+"""
+
+
+@pytest.mark.parametrize("branch, label", [
+    ("front/up/noflip", "front, elbow up, no flip"),        # the schema docstring's example
+    ("back/down/flip", "back, elbow down, flip"),
+    ("Front / Down / No-Flip", "front, elbow down, no flip"),
+    ("front, elbow up, flip", "front, elbow up, flip"),
+    ("  Back, Elbow Up, No Flip ", "back, elbow up, no flip"),
+])
+def test_branch_short_form_and_label_load_as_the_planners_label(tmp_path, branch, label):
+    from drake6r.ik import BRANCH_LABELS
+    from planners.joint_moves import _branch_slot
+
+    job = load_job(write(tmp_path, MINIMAL + POSE_MOVE.format(branch=branch)))
+    assert job.moves[1].branch == label
+    assert BRANCH_LABELS[_branch_slot(job.moves[1].branch)] == label  # what loads, plans
+
+
+@pytest.mark.parametrize("branch", ["front/up/sideways", "front/up", "elbow up", "'3'", "front, elbow up"])
+def test_bad_branch_is_rejected_on_load_naming_file_line_move_and_key(tmp_path, branch):
+    path = write(tmp_path, MINIMAL + POSE_MOVE.format(branch=branch))
+    with pytest.raises(InputError) as info:
+        load_job(path)
+    message = str(info.value)
+    for part in (str(path), "line 7", "moves[1] ptp 'to pose'", "branch:", "front, elbow up, no flip",
+                 "front/up/noflip", repr(branch.strip("'"))):
+        assert part in message, f"{part!r} not in {message!r}"
+
+
+def test_short_branch_form_plans_onto_that_branch(tmp_path):
+    # A short form reaches the planner and picks that IK branch, not the nearest solution.
+    from drake6r.ik import BRANCH_LABELS, ik
+
+    robot = drake6r.load_robot("hk6r")
+    X = drake6r.fk(robot, np.radians([20, 30, 60, 10, 40, 0]))
+    slot = BRANCH_LABELS.index("back, elbow up, flip")
+    sol = ik(robot, X)
+    assert sol.feasible[slot]
+    assert sol.nearest(np.radians([30, 10, 90, 0, 60, 0])).slot != slot  # the branch key matters
+    from drake6r.rpy import rpy
+
+    xyz = ", ".join(f"{v:.9f}" for v in 1000 * X[:3, 3])
+    r = ", ".join(f"{v:.9f}" for v in np.degrees(rpy(X)))
+    text = MINIMAL + f"  - type: ptp\n    xyz_mm: [{xyz}]\n    rpy_deg: [{r}]\n    branch: back/up/flip\n"
+    result = run_job(load_job(write(tmp_path, text)), with_torques=False)
+    assert result.ok, result.reason
+    q_end = result.moves[1].path.q_end
+    np.testing.assert_allclose(np.cos(q_end), np.cos(sol.q[slot]), atol=1e-7)
+    np.testing.assert_allclose(np.sin(q_end), np.sin(sol.q[slot]), atol=1e-7)
