@@ -104,8 +104,11 @@ def _one(x):
 def _jump_failure(robot, sol_l, sol_r, q_l, q_r, slot_l, slot_r, s, p) -> PathFailure:
     dq = q_r - q_l
     j = int(np.argmax(np.abs(dq)))
+    label, name = joint_label(robot, j), robot.joint_names[j]
     if abs(abs(dq[j]) - TWO_PI) < 0.2 or abs(abs(dq[j]) - 2 * TWO_PI) < 0.2:
-        return PathFailure("joint_limit", s, p, j, f"joint {j + 1} would have to pass its ±180° range end")
+        return PathFailure(
+            "joint_limit", s, p, j, f"{label} would have to pass its ±180° range end", robot.joint_names[j]
+        )
     dist = np.nanmin(
         np.stack([sol_l.singularity_distance[slot_l], sol_r.singularity_distance[slot_r]]), axis=0
     )
@@ -114,11 +117,12 @@ def _jump_failure(robot, sol_l, sol_r, q_l, q_r, slot_l, slot_r, s, p) -> PathFa
     if near:
         k = min(near, key=lambda k: dist[k] / _SINGULAR_NEAR[k])
         return PathFailure(
-            "singularity", s, p, j, f"{names[k]} singularity: joint {j + 1} jumps {np.degrees(dq[j]):.1f}°"
+            "singularity", s, p, j, f"{names[k]} singularity: {label} jumps {np.degrees(dq[j]):.1f}°", name
         )
     if slot_l != slot_r:
-        return PathFailure("branch_change", s, p, j, f"IK branch changes from slot {slot_l} to {slot_r}")
-    return PathFailure("joint_jump", s, p, j, f"joint {j + 1} jumps {np.degrees(dq[j]):.1f}°")
+        detail = f"IK branch changes from slot {slot_l} to {slot_r}"
+        return PathFailure("branch_change", s, p, j, detail, name)
+    return PathFailure("joint_jump", s, p, j, f"{label} jumps {np.degrees(dq[j]):.1f}°", name)
 
 
 def _point_failure(robot, sol, slot, s, p, q_prev) -> PathFailure:
@@ -138,7 +142,8 @@ def _point_failure(robot, sol, slot, s, p, q_prev) -> PathFailure:
             s,
             p,
             j,
-            f"joint {j + 1} needs {np.degrees(best[j]):.1f}° beyond {np.degrees(lim):.1f}°",
+            f"{joint_label(robot, j)} needs {np.degrees(best[j]):.1f}° beyond {np.degrees(lim):.1f}°",
+            robot.joint_names[j],
         )
     return PathFailure("branch_change", s, p, None, "the branch of the start configuration ends here")
 
@@ -266,6 +271,7 @@ def line(
             fail.p_BT,
             fail.joint,
             sol_goal.reason(),
+            fail.joint_name,
         )
         return JointPath(
             [0.0],

@@ -138,6 +138,7 @@ def joint_move(robot, q_start, q_goal, *, branch=None) -> JointPath:
             j,
             f"{joint_label(robot, j)} target {np.degrees(q1[j]):.2f}° is outside its range "
             f"[{np.degrees(robot.q_lower[j]):.1f}, {np.degrees(robot.q_upper[j]):.1f}]°",
+            robot.joint_names[j],
         )
         return JointPath(
             [0.0],

@@ -213,6 +213,8 @@ class PathFailure:
         0-based joint index concerned, if one is.
     detail : str
         Further detail (singularity type, branch label, …).
+    joint_name : str
+        The model's name of that joint (printed as ``joint 2 (joint_2)``).
     """
 
     kind: str
@@ -220,11 +222,14 @@ class PathFailure:
     p_BT: np.ndarray
     joint: int | None = None
     detail: str = ""
+    joint_name: str = ""
 
     def describe(self) -> str:
         p = ", ".join(f"{1000 * x:.1f}" for x in self.p_BT)
         where = f"at s = {self.s:.6g}, TCP ({p}) mm"
-        joint = f", joint {self.joint + 1}" if self.joint is not None else ""
+        joint = ""
+        if self.joint is not None:
+            joint = f", joint {self.joint + 1}" + (f" ({self.joint_name})" if self.joint_name else "")
         detail = f" ({self.detail})" if self.detail else ""
         return f"{self.kind}{detail} {where}{joint}"
 

@@ -69,9 +69,15 @@ class SlowStretch:
     commanded : float
         The commanded speed cap.
     limit : str
-        The limit that binds where the speed is lowest, e.g.
-        ``"joint_velocity[4]"`` (0-based joint index), ``"joint_acceleration[1]"``,
-        ``"joint_torque[2]"``.
+        The limit that binds where the speed is lowest (for a ramp: the one
+        that bounds the acceleration), as printed: e.g. ``"joint 5 (joint_5)
+        velocity"``, ``"joint 2 (joint_2) acceleration"``, ``"joint 3
+        (joint_3) torque"``.
+    limit_kind : str
+        That limit's kind: ``"joint_velocity"``, ``"joint_acceleration"`` or
+        ``"joint_torque"``.
+    joint : int or None
+        0-based index of the joint whose limit binds.
     """
 
     kind: str
@@ -86,6 +92,8 @@ class SlowStretch:
     min_speed: float
     commanded: float
     limit: str
+    limit_kind: str = ""
+    joint: int | None = None
 
     @property
     def shortfall(self) -> float:
@@ -400,14 +408,29 @@ def _uses(robot, q, qd, qdd, tau, vlim, alim, tau_lim, v_cap, w_cap):
     return uses, speed, wspeed
 
 
-def _binding_names(uses, i):
-    best, name = -1.0, ""
+_LIMIT_WORDS = {
+    "joint_velocity": "velocity",
+    "joint_acceleration": "acceleration",
+    "joint_torque": "torque",
+    "tcp_speed": "TCP speed cap",
+    "tcp_angular_speed": "TCP angular speed cap",
+}
+
+
+def _binding(uses, i) -> tuple[str, int | None]:
+    """The most used limit at sample i: (kind, 0-based joint or None for a TCP cap)."""
+    best, kind, joint = -1.0, "", None
     for key, u in uses.items():
         j = int(np.argmax(u[i]))
         if u[i, j] > best:
-            best = u[i, j]
-            name = key if u.shape[1] == 1 else f"{key}[{j}]"
-    return name
+            best, kind, joint = u[i, j], key, (j if u.shape[1] > 1 else None)
+    return kind, joint
+
+
+def _limit_label(robot, kind: str, joint: int | None) -> str:
+    """``"joint 2 (joint_2) acceleration"``, or ``"TCP speed cap"``."""
+    word = _LIMIT_WORDS.get(kind, kind)
+    return word if joint is None else f"{joint_label(robot, joint)} {word}"
 
 
 def _slow_stretches(path, prof, robot, uses, speed, commanded, slow_tol, s_grid, q_grid):
@@ -416,8 +439,8 @@ def _slow_stretches(path, prof, robot, uses, speed, commanded, slow_tol, s_grid,
     if not slow.any():
         return ()
     joint_uses = {k: v for k, v in uses.items() if not k.startswith("tcp")}
-    names = ["" if not slow[i] else _binding_names(joint_uses, i) for i in range(n)]
-    accel_like = np.array([nm.startswith(("joint_acceleration", "joint_torque")) for nm in names])
+    names = [("", None) if not slow[i] else _binding(joint_uses, i) for i in range(n)]
+    accel_like = np.array([kind in ("joint_acceleration", "joint_torque") for kind, _ in names])
     kinds = np.full(n, "", dtype=object)
     kinds[slow] = "shortfall"
     # Ramps: the accelerating prefix and braking suffix (speed monotonic, acceleration-type limit).
@@ -452,7 +475,7 @@ def _slow_stretches(path, prof, robot, uses, speed, commanded, slow_tol, s_grid,
         if k == "ramp":
             # A ramp is bounded by what limits the acceleration; the slow ends
             # themselves are at rest, so look where it accelerates hardest.
-            acc = [n for n in names[i : j + 1] if n.startswith(("joint_acceleration", "joint_torque"))]
+            acc = [nm for nm in names[i : j + 1] if nm[0] in ("joint_acceleration", "joint_torque")]
             limit = max(set(acc), key=acc.count) if acc else limit
             # The ramp reaches the commanded speed at the next (previous) gridpoint.
             i, j = max(i - 1, 0), min(j + 1, n - 1)
@@ -469,7 +492,9 @@ def _slow_stretches(path, prof, robot, uses, speed, commanded, slow_tol, s_grid,
                 p_min=p[m],
                 min_speed=float(speed[m]),
                 commanded=float(commanded),
-                limit=limit,
+                limit=_limit_label(robot, *limit),
+                limit_kind=limit[0],
+                joint=limit[1],
             )
         )
         i = j + 1
@@ -736,9 +761,12 @@ def retime(
     model_v, model_a = robot.limits.velocity, robot.limits.acceleration
     warnings = []
     if worst > 1.0 + verify_tolerance:
+        key = max(uses, key=lambda k: np.max(uses[k]))
+        i_w, j_w = np.unravel_index(np.argmax(uses[key]), uses[key].shape)
+        label = _limit_label(robot, key, int(j_w) if uses[key].shape[1] > 1 else None)
         warnings.append(
-            f"a limit is exceeded by {100 * (worst - 1):.2f} % between gridpoints after {refinements} "
-            "refinements; pass more gridpoints"
+            f"{label} limit exceeded by {100 * (worst - 1):.2f} % between gridpoints at "
+            f"s = {s_dense[i_w]:.6g} after {refinements} refinements; pass more gridpoints"
         )
 
     # Per-gridpoint uses for slow-stretch analysis.
@@ -833,7 +861,7 @@ def _solve(robot, path, grid, vlim, alim, v_cap, w_cap, rp, tau_lim, sd_start, s
             i, j = np.argwhere(over)[0]
             return TimingResult(
                 "infeasible",
-                f"holding torque {c[i, j]:.1f} N·m on joint {j + 1} exceeds its limit "
+                f"holding torque {c[i, j]:.1f} N·m on {joint_label(robot, j)} exceeds its limit "
                 f"{tau_lim[j]:.1f} N·m at {_location(robot, path, grid[i])}",
                 s_fail=float(grid[i]),
                 joint=int(j),

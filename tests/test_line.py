@@ -1,6 +1,7 @@
 """LIN and PTP planning: the seam at weld speed, branch rules, adaptive sampling, named failures."""
 
 import itertools
+import re
 
 import numpy as np
 import pytest
@@ -99,9 +100,12 @@ def test_seam_near_wrist_singularity_reports_shortfall(robot):
     worst = min(short, key=lambda st: st.min_speed)
     assert abs(worst.s_min - 0.15) < 0.02  # where: at the middle of the seam
     assert worst.min_speed < 0.02 * 0.995
-    assert worst.limit.startswith(
-        ("joint_velocity[3]", "joint_velocity[5]", "joint_acceleration[3]", "joint_acceleration[5]")
-    )
+    # The binding limit is a wrist joint's, named 1-based with the model's name.
+    assert worst.joint in (3, 5) and worst.limit_kind in ("joint_velocity", "joint_acceleration")
+    label = f"joint {worst.joint + 1} ({robot.joint_names[worst.joint]})"
+    assert worst.limit == label + " " + worst.limit_kind.removeprefix("joint_")
+    assert f"bound by {worst.limit}" in rep.summary()
+    assert not re.search(r"\[\d\]", rep.summary())  # no 0-based index anywhere
     assert any("slower than commanded" in w for w in rep.warnings)
     chk = check_motion(robot, res.trajectory, per_interval=10, tcp_speed=0.02, segment=path.segment)
     assert chk.worst <= SLACK
@@ -122,6 +126,7 @@ def test_line_through_wrist_singularity_fails_with_location(robot):
     assert f.s == pytest.approx(0.15, abs=1e-3)
     np.testing.assert_allclose(f.p_BT, drake6r.fk(robot, q_mid)[:3, 3], atol=1e-3)
     assert f.joint in (3, 5)
+    assert f"joint {f.joint + 1} (joint_{f.joint + 1})" in path.reason
     # The samples up to there are kept, and nothing past it.
     assert path.s[-1] <= f.s + 1e-9
     assert "s = 0.15" in path.reason
@@ -312,7 +317,7 @@ def test_joint_limit_midway(robot):
     f = path.failure
     assert f.kind == "joint_limit" and f.joint == 1  # joint 2 (±75°)
     assert 0.1 < f.s / path.segment.s_end < 0.9
-    assert "joint 2" in path.reason
+    assert "joint 2 (joint_2) needs" in path.reason and path.reason.endswith(", joint 2 (joint_2)")
     # Just before the failure the path is feasible and joint 2 is close to its limit.
     assert np.all(np.abs(path.q[:, 1]) <= robot.q_upper[1])
     assert np.max(np.abs(path.q[:, 1])) > robot.q_upper[1] - np.radians(10)

@@ -186,8 +186,22 @@ def test_torque_infeasible_names_joint_and_place(hk6r_module, hk6r_plant):
     res = retime(robot, _curved_path(robot), torque_limits=True, torque_scale=0.01, plant=hk6r_plant)
     assert res.status == "infeasible"
     assert res.trajectory is None
-    assert "holding torque" in res.reason and "joint" in res.reason and "s = " in res.reason
+    assert "holding torque" in res.reason and "s = " in res.reason
     assert res.joint is not None and res.s_fail is not None
+    assert f"on joint {res.joint + 1} ({robot.joint_names[res.joint]}) exceeds" in res.reason
+
+
+def test_exceeded_limit_warning_names_joint(hk6r_module):
+    # A coarse grid without refinement: TOPP-RA's gridpoint-only constraints are exceeded between them.
+    robot = hk6r_module
+    res = retime(robot, _curved_path(robot), gridpoints=8, max_refinements=0)
+    assert res.ok and res.report.worst_excess > 0.001
+    chk = check_motion(robot, res.trajectory, per_interval=10)  # the same dense samples, independently
+    assert chk.worst - 1 == pytest.approx(res.report.worst_excess, rel=1e-6)
+    j = int(np.argmax(chk.acceleration))
+    assert np.max(chk.acceleration) == pytest.approx(chk.worst)
+    (warning,) = res.report.warnings
+    assert warning.startswith(f"joint {j + 1} ({robot.joint_names[j]}) acceleration limit exceeded by")
 
 
 def test_start_speed_not_controllable(hk6r_module):
