@@ -78,6 +78,10 @@ class SlowStretch:
         ``"joint_torque"``.
     joint : int or None
         0-based index of the joint whose limit binds.
+    where : {"start", "end", "whole", ""}
+        For a ramp: the acceleration at the start, the braking at the end, or
+        both when the move is too short to reach the commanded speed; ``""``
+        for a shortfall.
     """
 
     kind: str
@@ -94,6 +98,7 @@ class SlowStretch:
     limit: str
     limit_kind: str = ""
     joint: int | None = None
+    where: str = ""
 
     @property
     def shortfall(self) -> float:
@@ -102,6 +107,20 @@ class SlowStretch:
 
     def describe(self) -> str:
         p = ", ".join(f"{1000 * x:.1f}" for x in self.p_min)
+        if self.kind == "ramp":
+            # Expected, not a shortfall: say which way the speed goes, not how much is missing.
+            v = "0 (at rest)" if self.min_speed == 0.0 else f"{self.min_speed:.4g}"
+            rest = f"{v} at s = {self.s_min:.6g}, TCP ({p}) mm"
+            c = f"the commanded {self.commanded:.4g}"
+            how = {
+                "start": f"at the start: from {rest} up to {c}",
+                "end": f"at the end: from {c} down to {rest}",
+                "whole": f"over the whole move: accelerates and brakes, too short to reach {c}",
+            }[self.where]
+            return (
+                f"ramp {how}; s {self.s_start:.6g}..{self.s_end:.6g}, "
+                f"t {self.t_start:.3f}..{self.t_end:.3f} s, bound by {self.limit}"
+            )
         return (
             f"{self.kind}: s {self.s_start:.4g}..{self.s_end:.4g}, t {self.t_start:.3f}..{self.t_end:.3f} s, "
             f"speed down to {self.min_speed:.4g} of {self.commanded:.4g} "
@@ -472,7 +491,9 @@ def _slow_stretches(path, prof, robot, uses, speed, commanded, slow_tol, s_grid,
             j += 1
         m = i + int(np.argmin(speed[i : j + 1]))
         limit = names[m]
+        where = ""
         if k == "ramp":
+            where = "whole" if i == 0 and j == n - 1 else "start" if i == 0 else "end"
             # A ramp is bounded by what limits the acceleration; the slow ends
             # themselves are at rest, so look where it accelerates hardest.
             acc = [nm for nm in names[i : j + 1] if nm[0] in ("joint_acceleration", "joint_torque")]
@@ -495,6 +516,7 @@ def _slow_stretches(path, prof, robot, uses, speed, commanded, slow_tol, s_grid,
                 limit=_limit_label(robot, *limit),
                 limit_kind=limit[0],
                 joint=limit[1],
+                where=where,
             )
         )
         i = j + 1

@@ -55,7 +55,16 @@ def test_seam_300mm_at_10mm_s_keeps_speed(robot):
     # Only the two ramps are slow; elsewhere the speed is 10 mm/s ± 0.5 %.
     rep = res.report
     assert [st.kind for st in rep.slow_stretches] == ["ramp", "ramp"]
+    assert [st.where for st in rep.slow_stretches] == ["start", "end"]
     assert rep.speed_kept
+    # Ramps are expected: the summary says "ramp", never that the speed falls short there.
+    summary = rep.summary()
+    assert "% short" not in summary and "shortfall" not in summary
+    start, end = (st.describe() for st in rep.slow_stretches)
+    assert start.startswith("ramp at the start: from 0 (at rest) at s = 0, TCP (")
+    assert "up to the commanded 0.01;" in start
+    assert end.startswith("ramp at the end: from the commanded 0.01 down to 0 (at rest) at s = 0.3, TCP (")
+    assert start in summary and end in summary
     t_in, t_out = rep.slow_stretches[0].t_end, rep.slow_stretches[1].t_start
     ramp_len = rep.slow_stretches[0].s_end + (0.3 - rep.slow_stretches[1].s_start)
     assert ramp_len < 0.01  # the ramps together are shorter than 10 mm
@@ -105,6 +114,9 @@ def test_seam_near_wrist_singularity_reports_shortfall(robot):
     label = f"joint {worst.joint + 1} ({robot.joint_names[worst.joint]})"
     assert worst.limit == label + " " + worst.limit_kind.removeprefix("joint_")
     assert f"bound by {worst.limit}" in rep.summary()
+    # Real shortfalls keep saying how much is missing.
+    assert worst.describe().startswith("shortfall: ")
+    assert f"({100 * worst.shortfall:.1f} % short)" in rep.summary()
     assert not re.search(r"\[\d\]", rep.summary())  # no 0-based index anywhere
     assert any("slower than commanded" in w for w in rep.warnings)
     chk = check_motion(robot, res.trajectory, per_interval=10, tcp_speed=0.02, segment=path.segment)
@@ -114,6 +126,19 @@ def test_seam_near_wrist_singularity_reports_shortfall(robot):
     gaps = np.diff(path.s)
     mid = np.abs(path.s[:-1] - 0.15) < 0.01
     assert gaps[mid].min() < 0.5 * gaps[~mid].max()
+
+
+def test_short_move_is_one_ramp(robot):
+    # 1 mm at a 1 m/s cap with 1 % of the acceleration limits: it brakes before reaching the cap.
+    X0, _, q0 = _seam(robot, Q_SEAM)
+    X1 = X0.copy()
+    X1[1, 3] += 0.001
+    rep = retime(robot, line(robot, X0, X1, q0), tcp_speed=1.0, acceleration_scale=0.01).report
+    assert rep.max_tcp_speed < 0.1
+    (st,) = rep.slow_stretches
+    assert st.kind == "ramp" and st.where == "whole" and rep.speed_kept
+    assert st.describe().startswith("ramp over the whole move: accelerates and brakes, too short to reach")
+    assert "% short" not in rep.summary()
 
 
 def test_line_through_wrist_singularity_fails_with_location(robot):
