@@ -98,6 +98,29 @@ def _check_outputs(args) -> None:
             _check_output_dir(f"--{option}", getattr(args, option))
 
 
+def _check_live_options(args) -> None:
+    """Check --duration, --port and --time before any Meshcat server starts or any planning."""
+    from drake6r.errors import InputError
+
+    duration = getattr(args, "duration", None)
+    if duration is not None and not (np.isfinite(duration) and duration >= 0):
+        raise InputError(f"--duration: expected a finite time >= 0 s (leave it out to run until Ctrl-C), "
+                         f"got {duration:g}")
+    port = getattr(args, "port", None)
+    if port is not None and not 0 < port < 65536:
+        raise InputError(f"--port: expected a TCP port in 1..65535, got {port}")
+    t = getattr(args, "time", None)
+    if t is not None and not np.isfinite(t):
+        raise InputError(f"--time: expected a finite time in s, got {t:g}")
+    if args.command in ("plan", "fk", "ik") and not args.meshcat:
+        # Only the live view uses them (--port also the Meshcat behind --html): say so, do not ignore.
+        given = [o for o in ("duration", "time") if getattr(args, o, None) is not None]
+        if port is not None and not args.html:
+            given.append("port")
+        if given:
+            raise InputError(f"--{given[0]} needs --meshcat")
+
+
 class _writing:
     """``with _writing("--csv"):`` turns an OSError while writing an output into an InputError."""
 
@@ -476,6 +499,7 @@ def main(argv=None) -> int:
 
     args = build_parser().parse_args(argv)
     try:
+        _check_live_options(args)
         _check_outputs(args)
         return args.func(args)
     except Drake6rError as exc:

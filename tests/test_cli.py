@@ -233,7 +233,8 @@ def _one_line_error(out, option):
     assert out.returncode == 2, (out.stdout, out.stderr)
     assert "Traceback" not in out.stderr, out.stderr
     lines = out.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith(f"error: {option}: "), out.stderr
+    assert len(lines) == 1, out.stderr
+    assert lines[0].startswith((f"error: {option}: ", f"error: {option} needs --")), out.stderr
 
 
 @pytest.mark.parametrize("option, target", [
@@ -288,3 +289,28 @@ def test_an_oserror_while_writing_an_output_is_bad_input_naming_the_option(tmp_p
     err = capsys.readouterr().err
     assert code == 2
     assert err == f"error: --csv: cannot write {tmp_path / 't.csv'}: No space left on device\n"
+
+
+@pytest.mark.parametrize("args, option, needle", [
+    (("show", "hk6r", "--duration", "nan"), "--duration", "got nan"),
+    (("show", "hk6r", "--duration", -1), "--duration", "got -1"),
+    (("show", "hk6r", "--duration", "inf"), "--duration", "got inf"),
+    (("show", "hk6r", "--port", 0), "--port", "1..65535, got 0"),
+    (("show", "hk6r", "--port", 70000), "--port", "1..65535, got 70000"),
+    (("fk", "hk6r", 0, 20, 100, 0, 60, 0, "--meshcat", "--duration", -1), "--duration", "got -1"),
+    (("ik", "hk6r", 1000, 0, 300, 180, -20, 0, "--meshcat", "--duration", "nan"), "--duration", "got nan"),
+    (("ik", "hk6r", 1000, 0, 300, 180, -20, 0, "--meshcat", "--port", -5), "--port", "got -5"),
+    (("plan", WELD, "--meshcat", "--duration", "-0.5"), "--duration", "got -0.5"),
+    (("plan", WELD, "--meshcat", "--time", "nan", "--duration", 0), "--time", "got nan"),
+    (("fk", "hk6r", 0, 20, 100, 0, 60, 0, "--duration", 1), "--duration", "needs --meshcat"),
+    (("plan", WELD, "--time", 3), "--time", "needs --meshcat"),
+    (("ik", "hk6r", 1000, 0, 300, 180, -20, 0, "--port", 7001), "--port", "needs --meshcat"),
+], ids=["show-duration-nan", "show-duration-negative", "show-duration-inf", "show-port-0", "show-port-70000",
+        "fk-duration", "ik-duration", "ik-port", "plan-duration", "plan-time-nan", "duration-without-meshcat",
+        "time-without-meshcat", "port-without-meshcat"])
+def test_bad_live_options_exit_2_before_meshcat_starts(args, option, needle):
+    out = run(*args)
+    _one_line_error(out, option)
+    assert needle in out.stderr
+    # Rejected before any server starts or any planning.
+    assert "Meshcat" not in out.stdout + out.stderr and "status:" not in out.stdout, (out.stdout, out.stderr)
