@@ -10,7 +10,8 @@ Method
    - ``branch="min_motion"``: a ladder-graph dynamic programme over every
      feasible solution at every sample, minimising the total (weighted) joint
      motion, starting from ``q_start`` — it may change branch where branches
-     meet without a jump;
+     meet without a jump (a change that proves to be a jump under refinement
+     falls back to ``"keep"``);
    - an int 0..7: that slot (``q_start`` must be on it).
 
 3. Refine until the splined path is continuous and accurate: an interval
@@ -28,6 +29,7 @@ move) are statuses of the returned :class:`~planners.paths.JointPath`.
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 
 import numpy as np
@@ -180,7 +182,10 @@ def line(
         Largest orientation deviation from the slerp orientation, rad
         (default 0.1°).  > 0.
     branch : {"keep", "min_motion"} or int
-        Branch rule (module docstring).
+        Branch rule (module docstring).  ``"min_motion"`` is never worse than
+        ``"keep"``: when its branch sequence proves not continuous under
+        refinement, the path keeps q_start's branch (and says so in
+        ``warnings``).
     step, angle_step : float
         Initial sampling: at most ``step`` m of travel and ``angle_step`` rad
         of rotation between samples (adaptive refinement adds samples).
@@ -209,6 +214,46 @@ def line(
         NaN / malformed poses or q_start, q_start outside the joint limits or
         not at X_start, non-positive tolerances or steps, unknown branch rule.
     """
+    opts = dict(
+        tolerance=tolerance,
+        angle_tolerance=angle_tolerance,
+        step=step,
+        angle_step=angle_step,
+        max_joint_step=max_joint_step,
+        weights=weights,
+        max_refinements=max_refinements,
+    )
+    path = _line(robot, X_start, X_goal, q_start, branch=branch, **opts)
+    if branch == "min_motion" and path.status == "line_infeasible":
+        # The ladder may pick a branch change that looks cheap at the initial samples but proves
+        # to be a jump under refinement (branches that come close without meeting, e.g. near the
+        # shoulder singularity).  Keeping q_start's branch is then the least motion found.
+        keep = _line(robot, X_start, X_goal, q_start, branch="keep", **opts)
+        if keep.ok:
+            note = (
+                f"min_motion: its branch sequence cannot be followed ({path.reason}); "
+                "q_start's branch kept"
+            )
+            log.info("line: %s", note)
+            return dataclasses.replace(keep, warnings=keep.warnings + (note,))
+    return path
+
+
+def _line(
+    robot,
+    X_start,
+    X_goal,
+    q_start,
+    *,
+    tolerance,
+    angle_tolerance,
+    branch,
+    step,
+    angle_step,
+    max_joint_step,
+    weights,
+    max_refinements,
+) -> JointPath:
     X0 = check_pose(X_start, name="X_start")
     X1 = check_pose(X_goal, name="X_goal")
     if X0.shape != (4, 4) or X1.shape != (4, 4):
@@ -456,8 +501,11 @@ def _ladder(robot, sols, q0, slot0, w):
     """Ladder-graph DP: minimum total weighted joint motion over all branches.
 
     Nodes are the feasible IK solutions (8 slots) at each sample; an edge
-    costs ``Σ w_j |Δq_j|``; steps over half a turn in any joint are not
-    edges (they cannot be continuous at the initial sampling).
+    costs ``Σ w_j |Δq_j|``, each candidate shifted by whole turns towards the
+    predecessor where the joint range allows (joints with more than a turn of
+    range, e.g. a ±400° wrist, and a ``q_start`` outside (−π, π]); steps over
+    half a turn in any joint are not edges (they cannot be continuous at the
+    initial sampling).
     """
     n = sols.q.shape[0]
     feas = sols.feasible.copy()
@@ -467,20 +515,20 @@ def _ladder(robot, sols, q0, slot0, w):
     feas[0, slot0] = True
     cost = np.where(feas[0], 0.0, np.inf)
     back = np.zeros((n, 8), dtype=int)
+    # Qsel[i, c]: the value of node (i, c) on its best path, turns chosen along it.
+    Qsel = Q.copy()
 
     def backtrack(last, slot_last):
         slots = np.zeros(n, dtype=int)
         slots[last] = slot_last
         for i in range(last, 0, -1):
             slots[i - 1] = back[i, slots[i]]
-        q = Q[np.arange(n), slots]
-        for i in range(1, last + 1):
-            q[i] = _best_turn(q[i], q[i - 1], robot)
-        return slots, q
+        return slots, Qsel[np.arange(n), slots]
 
     for i in range(1, n):
-        # Unwrap each candidate towards each predecessor: use the predecessor's values.
-        diff = np.abs(Q[i][None, :, :] - Q[i - 1][:, None, :])  # (8 prev, 8 cur, 6)
+        # Every candidate shifted towards every predecessor: (8 prev, 8 cur, 6).
+        cand = _best_turn(np.broadcast_to(Q[i][None, :, :], (8, 8, 6)), Qsel[i - 1][:, None, :], robot)
+        diff = np.abs(cand - Qsel[i - 1][:, None, :])
         step_cost = np.sum(w * diff, axis=-1)
         step_cost[np.max(diff, axis=-1) > np.pi / 2] = np.inf
         total = cost[:, None] + step_cost
@@ -491,6 +539,7 @@ def _ladder(robot, sols, q0, slot0, w):
             # The best partial path, to report where it stops.
             slots, q = backtrack(i - 1, int(np.argmin(cost)))
             return slots, q, i
+        Qsel[i] = cand[back[i], np.arange(8)]
         cost = new_cost
     slots, q = backtrack(n - 1, int(np.argmin(cost)))
     return slots, q, None

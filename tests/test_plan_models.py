@@ -1,7 +1,6 @@
 """LIN + TOPP-RA on every model: random seeded seams, dense checks of path and trajectory."""
 
 import numpy as np
-import pytest
 
 import drake6r
 from planners.cartesian import line
@@ -60,15 +59,69 @@ def test_random_seams_follow_the_line_and_limits(robot, rng):
     assert n_ok >= 3, f"only {n_ok} of 12 random seams feasible on {robot.name}"
 
 
-@pytest.mark.parametrize("branch", ["keep", "min_motion"])
-def test_min_motion_never_worse_than_keep(hk6r, rng, branch):
-    q, X0, X1 = _random_seams(hk6r, rng, 1)[0]
-    keep = line(hk6r, X0, X1, q)
-    other = line(hk6r, X0, X1, q, branch=branch)
-    if keep.ok:
-        assert other.ok
+def _feasible_seams(robot, rng, n):
+    """Short seams (20-80 mm) that both branch rules must follow: checked beforehand by IK alone.
 
-        def motion(p):
-            return float(np.sum(np.abs(np.diff(p(np.linspace(0, p.s_end, 500)), axis=0))))
+    The start is inside 60 % of the ranges with the forearm and hand roll within ±90°, away from
+    every singularity (IK's distances on the start's branch), and the goal lies on the start's branch.
+    """
+    lo = np.maximum(0.6 * robot.q_lower, np.radians([-360, -360, -360, -90, -360, -90]))
+    hi = np.minimum(0.6 * robot.q_upper, np.radians([360, 360, 360, 90, 360, 90]))
+    out = []
+    while len(out) < n:
+        q = rng.uniform(lo, hi)
+        X0 = drake6r.fk(robot, q)
+        d = rng.normal(size=3)
+        X1 = X0.copy()
+        X1[:3, 3] += rng.uniform(0.02, 0.08) * d / np.linalg.norm(d)
+        sol0 = drake6r.ik(robot, X0)
+        slot = sol0.nearest(q).slot
+        if sol0.feasible[slot] and drake6r.ik(robot, X1).feasible[slot]:
+            if np.all(sol0.singularity_distance[slot] >= [0.15, 0.2, 0.3]):  # m, rad, rad
+                out.append((q, X0, X1))
+    return out
 
-        assert motion(other) <= motion(keep) * (1 + 1e-9) + 1e-9
+
+def _motion(path):
+    return float(np.sum(np.abs(np.diff(path(np.linspace(0, path.s_end, 500)), axis=0))))
+
+
+def test_min_motion_never_worse_than_keep(robot, rng):
+    for q, X0, X1 in _feasible_seams(robot, rng, 4):
+        keep = line(robot, X0, X1, q)
+        best = line(robot, X0, X1, q, branch="min_motion")
+        assert keep.ok, keep.reason
+        assert best.ok, best.reason
+        np.testing.assert_allclose(best.q[0], q, atol=1e-12)
+        assert _motion(best) <= _motion(keep) * (1 + 1e-9) + 1e-9
+
+
+def test_min_motion_from_a_wrist_roll_beyond_half_a_turn():
+    # ABB IRB 2400 joint 6 spans ±400°: q_start at 210.7° is not IK's canonical value (-149.3°);
+    # the ladder must count the motion from q_start's own turn, as keep does.
+    robot = drake6r.load_robot("abb_irb2400_10")
+    q = np.radians([50.8, -53.3, 21.9, -73.6, -38.8, 210.7])
+    X0 = drake6r.fk(robot, q)
+    X1 = X0.copy()
+    X1[:3, 3] += [0.0621, 0.0521, 0.0296]
+    keep = line(robot, X0, X1, q)
+    best = line(robot, X0, X1, q, branch="min_motion")
+    assert keep.ok and best.ok, best.reason
+    assert np.all(best.q[:, 5] > np.pi)  # stays on q_start's turn
+    assert _motion(best) <= _motion(keep) * (1 + 1e-9) + 1e-9
+
+
+def test_min_motion_falls_back_when_its_branch_change_is_a_jump():
+    # A KUKA KR6 seam passing a few mm from the shoulder axis: at the initial samples switching
+    # branch looks cheaper, but the branches do not meet (refinement finds a jump of joint 3).
+    robot = drake6r.load_robot("kuka_kr6_r700_sixx")
+    q = np.radians([44.1, -108.8, 35.3, -86.1, 18.9, 85.8])
+    X0 = drake6r.fk(robot, q)
+    X1 = X0.copy()
+    X1[:3, 3] += [0.0039, -0.0112, 0.0184]
+    keep = line(robot, X0, X1, q)
+    best = line(robot, X0, X1, q, branch="min_motion")
+    assert keep.ok, keep.reason
+    assert best.ok, best.reason
+    assert any(w.startswith("min_motion: its branch sequence cannot be followed") for w in best.warnings)
+    np.testing.assert_array_equal(best.q, keep.q)
