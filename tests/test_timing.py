@@ -145,7 +145,6 @@ def test_tcp_jacobian_against_drake(hk6r_module, hk6r_plant, rng):
 
     qs = random_configurations(robot, 20, rng)
     J_ours = tcp_jacobian(robot, qs)
-    R_WB = robot.X_WB[:3, :3]
     for q, J in zip(qs, J_ours, strict=True):
         hk6r_plant.set_positions(ctx, q)
         J_d = plant.CalcJacobianSpatialVelocity(
@@ -157,7 +156,6 @@ def test_tcp_jacobian_against_drake(hk6r_module, hk6r_plant, rng):
             hk6r_plant.base_frame,
         )
         np.testing.assert_allclose(J, J_d, atol=1e-7)
-    assert R_WB.shape == (3, 3)
 
 
 def test_torque_limits_bind_and_hold(hk6r_module, hk6r_plant):
