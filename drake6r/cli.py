@@ -371,13 +371,8 @@ def _plan(job_path, args) -> int:
 def _simulate(result, args):
     """Simulate a planned job on the robot's dynamics and print the accuracy table."""
     import planners
-    from drake6r.errors import InputError
     from planners.accuracy import format_accuracy_table, seams_from
 
-    for name in ("control_rate", "payload_factor", "exaggerate"):
-        value = getattr(args, name)
-        if not (np.isfinite(value) and value > 0):
-            raise InputError(f"--{name.replace('_', '-')}: expected a positive number, got {value:g}")
     sim = planners.simulate(result.robot, result.trajectory, seams=seams_from(result),
                             controller=args.controller, control_period=1.0 / args.control_rate,
                             payload_factor=args.payload_factor)
@@ -390,16 +385,46 @@ def _simulate(result, args):
     return sim
 
 
+#: The simulation options and their defaults; None on the parser, to tell "given" from "left out".
+SIMULATION_DEFAULTS = {"controller": "inverse_dynamics", "control_rate": 1000.0, "payload_factor": 1.0,
+                       "exaggerate": 1.0}
+
+
+def _check_simulation_options(args) -> None:
+    """Refuse simulation options without --simulate and bad values; then fill in the defaults."""
+    from drake6r.errors import InputError
+
+    if not hasattr(args, "simulate"):
+        return
+    given = [name for name in SIMULATION_DEFAULTS if getattr(args, name) is not None]
+    if given and not args.simulate:
+        raise InputError(f"--{given[0].replace('_', '-')} needs --simulate")
+    if args.exaggerate is not None and not (getattr(args, "html", None) or getattr(args, "meshcat", False)
+                                            or args.command == "demo"):
+        raise InputError("--exaggerate needs --html or --meshcat "
+                         "(it scales the simulated trace in the 3-D view)")
+    for name in ("control_rate", "payload_factor", "exaggerate"):
+        value = getattr(args, name)
+        if value is not None and not (np.isfinite(value) and value > 0):
+            raise InputError(f"--{name.replace('_', '-')}: expected a positive number, got {value:g}")
+    for name, default in SIMULATION_DEFAULTS.items():
+        if getattr(args, name) is None:
+            setattr(args, name, default)
+
+
 def _simulation_options(p):
     p.add_argument("--simulate", action="store_true",
                    help="simulate the plan on the robot's dynamics (Drake) and print the accuracy table")
-    p.add_argument("--controller", choices=("inverse_dynamics", "pid"), default="inverse_dynamics",
-                   help="joint controller of the simulation (default inverse_dynamics)")
-    p.add_argument("--control-rate", type=float, default=1000.0, help="controller rate, Hz (default 1000)")
-    p.add_argument("--payload-factor", type=float, default=1.0,
-                   help="simulated tool mass over the modelled one, e.g. 1.2 for a 20 %% error")
-    p.add_argument("--exaggerate", type=float, default=1.0,
-                   help="scale the simulated trace's deviation from the plan in the 3-D view, e.g. 100")
+    p.add_argument("--controller", choices=("inverse_dynamics", "pid"), default=None,
+                   help="with --simulate: joint controller of the simulation (default inverse_dynamics)")
+    p.add_argument("--control-rate", type=float, default=None,
+                   help="with --simulate: controller rate, Hz (default 1000)")
+    p.add_argument("--payload-factor", type=float, default=None,
+                   help="with --simulate: simulated tool mass over the modelled one, e.g. 1.2 for a 20 %% "
+                        "error (default 1)")
+    p.add_argument("--exaggerate", type=float, default=None,
+                   help="with --simulate and --html or --meshcat: scale the simulated trace's deviation "
+                        "from the plan in the 3-D view, e.g. 100 (default 1)")
 
 
 def cmd_plan(args) -> int:
@@ -500,6 +525,7 @@ def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     try:
         _check_live_options(args)
+        _check_simulation_options(args)
         _check_outputs(args)
         return args.func(args)
     except Drake6rError as exc:

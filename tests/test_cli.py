@@ -314,3 +314,32 @@ def test_bad_live_options_exit_2_before_meshcat_starts(args, option, needle):
     assert needle in out.stderr
     # Rejected before any server starts or any planning.
     assert "Meshcat" not in out.stdout + out.stderr and "status:" not in out.stdout, (out.stdout, out.stderr)
+
+
+@pytest.mark.parametrize("args, option", [
+    (("plan", WELD, "--controller", "pid"), "--controller"),
+    (("plan", WELD, "--control-rate", 500), "--control-rate"),
+    (("plan", WELD, "--payload-factor", 1.2), "--payload-factor"),
+    (("plan", WELD, "--exaggerate", 100, "--html", "never.html"), "--exaggerate"),
+    (("demo", "--out", "never", "--payload-factor", 1.2), "--payload-factor"),
+], ids=["controller", "control-rate", "payload-factor", "exaggerate", "demo-payload-factor"])
+def test_simulation_option_without_simulate_exits_2(tmp_path, args, option):
+    out = run(*args, cwd=tmp_path)
+    _one_line_error(out, option)
+    assert out.stderr == f"error: {option} needs --simulate\n"
+    assert "status:" not in out.stdout and not list(tmp_path.iterdir())
+
+
+def test_exaggerate_without_a_3d_view_exits_2():
+    out = run("plan", WELD, "--simulate", "--exaggerate", 100)
+    _one_line_error(out, "--exaggerate")
+    assert "needs --html or --meshcat" in out.stderr and "status:" not in out.stdout
+
+
+def test_plan_simulate_uses_the_given_controller_rate_and_payload(tmp_path):
+    job = tmp_path / "job.yaml"
+    job.write_text(SMALL_JOB)
+    out = run("plan", job, "--simulate", "--controller", "pid", "--control-rate", 500,
+              "--payload-factor", 1.2)
+    assert out.returncode == 0, out.stderr
+    assert "(pid controller at 500 Hz, payload x1.2)" in out.stdout
