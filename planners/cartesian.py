@@ -108,9 +108,10 @@ def _jump_failure(robot, sol_l, sol_r, q_l, q_r, slot_l, slot_r, s, p) -> PathFa
     j = int(np.argmax(np.abs(dq)))
     label, name = joint_label(robot, j), robot.joint_names[j]
     if abs(abs(dq[j]) - TWO_PI) < 0.2 or abs(abs(dq[j]) - 2 * TWO_PI) < 0.2:
-        return PathFailure(
-            "joint_limit", s, p, j, f"{label} would have to pass its ±180° range end", robot.joint_names[j]
-        )
+        # A whole-turn step: the continuous value lies beyond the range end.
+        lo, hi = np.degrees(robot.q_lower[j]), np.degrees(robot.q_upper[j])
+        detail = f"{label} would have to pass an end of its range [{lo:.1f}, {hi:.1f}]°"
+        return PathFailure("joint_limit", s, p, j, detail, name)
     dist = np.nanmin(
         np.stack([sol_l.singularity_distance[slot_l], sol_r.singularity_distance[slot_r]]), axis=0
     )

@@ -96,6 +96,9 @@ def test_seam_near_wrist_singularity_reports_shortfall(robot):
     for p in paths:
         if not p.ok:
             assert p.failure.kind == "joint_limit" and p.failure.joint in (3, 5)
+            j = p.failure.joint
+            expected = f"joint {j + 1} (joint_{j + 1}) would have to pass an end of its range [-180.0, 180.0]"
+            assert expected in p.reason
             assert p.failure.s == pytest.approx(0.15, abs=1e-3)
     path = next(p for p in paths if p.ok)
     assert any("wrist singularity" in w for w in path.warnings)
