@@ -249,20 +249,26 @@ def cmd_fk(args) -> int:
     return EXIT_OK
 
 
+#: Largest |x|, |y|, |z| (mm) and |roll|, |pitch|, |yaw| (degrees) ``drake6r ik`` takes.
+IK_INPUT_BOUND = 1e6
+
+
 def cmd_ik(args) -> int:
     import drake6r
+    from drake6r.errors import InputError
 
     # drake6r.ik is both a module and its function: import the function from the module.
     from drake6r.ik import BRANCH_LABELS, SINGULARITIES, ik
     from drake6r.rpy import pose_from_xyz_rpy
 
-    robot = drake6r.load_robot(args.robot)
-    from drake6r.errors import InputError
-
     for name in ("x", "y", "z", "roll", "pitch", "yaw"):
-        if not np.isfinite(getattr(args, name)):
-            raise InputError(f"Expected a finite {name} ({'mm' if name in 'xyz' else 'degrees'}), "
-                             f"got {getattr(args, name)}")
+        value, unit = getattr(args, name), "mm" if name in "xyz" else "degrees"
+        if not np.isfinite(value):
+            raise InputError(f"Expected a finite {name} ({unit}), got {value}")
+        # Beyond any cell (1 km) or any turn that keeps precision: a typo, and squares overflow.
+        if abs(value) > IK_INPUT_BOUND:
+            raise InputError(f"Expected {name} within +-{IK_INPUT_BOUND:g} {unit}, got {value:g}")
+    robot = drake6r.load_robot(args.robot)
     xyz = np.array([args.x, args.y, args.z]) / 1000.0
     rpy = np.radians([args.roll, args.pitch, args.yaw])
     X = pose_from_xyz_rpy(xyz, rpy)

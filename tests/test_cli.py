@@ -343,3 +343,23 @@ def test_plan_simulate_uses_the_given_controller_rate_and_payload(tmp_path):
               "--payload-factor", 1.2)
     assert out.returncode == 0, out.stderr
     assert "(pid controller at 500 Hz, payload x1.2)" in out.stdout
+
+
+@pytest.mark.parametrize("values, needle", [
+    ((1e308, 0, 0, 0, 0, 0), "Expected x within +-1e+06 mm, got 1e+308"),
+    ((0, -2e6, 0, 0, 0, 0), "Expected y within +-1e+06 mm, got -2e+06"),
+    ((0, 0, 0, 0, 1e300, 0), "Expected pitch within +-1e+06 degrees, got 1e+300"),
+    ((0, 0, "inf", 0, 0, 0), "Expected a finite z (mm), got inf"),
+], ids=["huge-x", "far-y", "huge-pitch", "infinite-z"])
+def test_ik_absurd_pose_is_bad_input_without_warnings(values, needle):
+    out = run("ik", "hk6r", "--", *values)
+    assert out.returncode == 2, (out.stdout, out.stderr)
+    assert out.stderr == f"error: {needle}\n"  # one line: no numpy RuntimeWarning
+    assert out.stdout == ""
+
+
+def test_ik_far_but_sane_pose_is_out_of_reach_without_warnings():
+    # The bound itself is a pose like any other: out of reach, exit 1, nothing on stderr.
+    out = run("ik", "hk6r", "--", 1e6, -1e6, 1e6, 0, 0, 0)
+    assert out.returncode == 1, out.stderr
+    assert out.stderr == "" and "out of reach" in out.stdout
