@@ -363,3 +363,11 @@ def test_ik_far_but_sane_pose_is_out_of_reach_without_warnings():
     out = run("ik", "hk6r", "--", 1e6, -1e6, 1e6, 0, 0, 0)
     assert out.returncode == 1, out.stderr
     assert out.stderr == "" and "out of reach" in out.stdout
+
+
+@pytest.mark.parametrize("command", [("fk", "hk6r", 0, 20, 100, 0, 60, 0),
+                                     ("ik", "hk6r", 1000, 0, 300, 180, -20, 0)], ids=["fk", "ik"])
+def test_fk_ik_html_into_a_directory_exits_2(tmp_path, command):
+    out = run(*command, "--html", tmp_path)
+    _one_line_error(out, "--html")
+    assert "expected a file name, got the directory" in out.stderr and "Meshcat" not in out.stdout
