@@ -120,6 +120,10 @@ def opw_from_dh(dh: DHTable, *, where: str = "dh") -> tuple[OPWParameters, np.nd
     if abs(dirs[3] @ dirs[2]) > tol or abs(dirs[4] @ dirs[3]) > tol or abs(dirs[5] @ dirs[4]) > tol:
         fail("wrist axes must be orthogonal in turn to axis 3, 4 and 5")
 
+    # The arm plane's x axis (OPW's "front") may point either way along the
+    # normal of axis 2: take the way that puts the shoulder offset a1 ahead of
+    # axis 1 (a1 > 0), and with no shoulder offset the way the arm reaches at
+    # q = 0, so that "front" names the arm's ordinary working side.
     for s2 in (1.0, -1.0):
         y_arm = s2 * dirs[1]
         x_arm = np.cross(y_arm, z)
@@ -127,7 +131,7 @@ def opw_from_dh(dh: DHTable, *, where: str = "dh") -> tuple[OPWParameters, np.nd
         theta1_0 = np.arctan2(x_arm[1], x_arm[0])
         P2, P3, C = R1.T @ pts[1], R1.T @ pts[2], R1.T @ c_wrist
         a1, c1 = P2[0], P2[2]
-        if a1 >= -tol:
+        if a1 > tol or (abs(a1) <= tol and C[0] >= 0.0):
             break
     s3 = float(np.sign(dirs[2] @ y_arm))
     d23 = np.array([P3[0] - a1, P3[2] - c1])

@@ -197,3 +197,16 @@ def test_rotations_of_fk_are_orthonormal(robot, rng):
 def test_rot_helpers_match_closed_forms():
     a = 0.3
     np.testing.assert_allclose(rot_x(a), [[1, 0, 0], [0, np.cos(a), -np.sin(a)], [0, np.sin(a), np.cos(a)]])
+
+
+def test_converted_dh_arm_calls_its_working_side_front(hk6r):
+    # hk6r has no shoulder offset, so the converter must pick OPW's arm-plane x
+    # axis from where the arm reaches at q = 0: an ordinary pose in front of the
+    # robot then solves in a "front" slot, as it would on a real OPW arm.
+    from drake6r.ik import BRANCHES
+
+    q = np.radians([0, 20, 100, 0, 60, 0])
+    sol = drake6r.ik(hk6r, drake6r.fk(hk6r, q))
+    slot = sol.nearest(q).slot
+    assert np.allclose(sol.q[slot], q, atol=1e-9)
+    assert BRANCHES[slot][0] == 0  # shoulder: front

@@ -314,19 +314,21 @@ def test_bad_branch_is_rejected_on_load_naming_file_line_move_and_key(tmp_path, 
 
 def test_short_branch_form_plans_onto_that_branch(tmp_path):
     # A short form reaches the planner and picks that IK branch, not the nearest solution.
-    from drake6r.ik import BRANCH_LABELS, ik
+    from drake6r.ik import BRANCHES, ik
 
     robot = drake6r.load_robot("hk6r")
     X = drake6r.fk(robot, np.radians([20, 30, 60, 10, 40, 0]))
-    slot = BRANCH_LABELS.index("back, elbow up, flip")
     sol = ik(robot, X)
-    assert sol.feasible[slot]
-    assert sol.nearest(np.radians([30, 10, 90, 0, 60, 0])).slot != slot  # the branch key matters
+    # A feasible branch other than the one nearest the move's start: the branch key matters.
+    nearest = sol.nearest(np.radians([30, 10, 90, 0, 60, 0])).slot
+    slot = next(s for s in range(8) if sol.feasible[s] and s != nearest)
+    shoulder, elbow, wrist = BRANCHES[slot]
+    short = f"{('front', 'back')[shoulder]}/{('up', 'down')[elbow]}/{('noflip', 'flip')[wrist]}"
     from drake6r.rpy import rpy
 
     xyz = ", ".join(f"{v:.9f}" for v in 1000 * X[:3, 3])
     r = ", ".join(f"{v:.9f}" for v in np.degrees(rpy(X)))
-    text = MINIMAL + f"  - type: ptp\n    xyz_mm: [{xyz}]\n    rpy_deg: [{r}]\n    branch: back/up/flip\n"
+    text = MINIMAL + f"  - type: ptp\n    xyz_mm: [{xyz}]\n    rpy_deg: [{r}]\n    branch: {short}\n"
     result = run_job(load_job(write(tmp_path, text)), with_torques=False)
     assert result.ok, result.reason
     q_end = result.moves[1].path.q_end
