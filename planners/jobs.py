@@ -85,7 +85,7 @@ log = logging.getLogger(__name__)
 #: ``"ok"``; ``"unreachable"`` (a target has no IK solution within limits);
 #: ``"line_infeasible"`` (a LIN leaves reach, meets a singularity or a joint limit on the way);
 #: ``"infeasible"`` (no timing satisfies the limits).
-JOB_STATUSES = ("ok", "unreachable", "line_infeasible", "infeasible")
+JOB_STATUSES = ("ok", "unreachable", "line_infeasible", "outside_limits", "infeasible")
 
 MOVE_TYPES = ("ptp", "lin")
 
@@ -721,6 +721,7 @@ def run_job(job: Job, *, with_torques: bool = True) -> JobResult:
             "xyz_mm, rpy_deg" if move.xyz_mm is not None and move.rpy_deg is not None
             else "xyz_mm" if move.xyz_mm is not None else "rpy_deg")
         what = {"unreachable": "target out of reach", "line_infeasible": "the line cannot be followed",
+                "outside_limits": "a joint leaves its range",
                 "infeasible": "no timing satisfies the limits"}.get(chain.status, chain.status)
         reason = f"{job.where(k)}: {key}: {what}: {reports[k].reason}"
         return JobResult(job, chain.status, reason, k, None, tuple(reports))
