@@ -401,10 +401,11 @@ def _reach_reason(one: IKSolutions, robot: Robot) -> str:
                 f"{one.position_error[i]:.3g} m / {one.rotation_error[i]:.3g} rad "
                 f"(tolerance {one.position_tol:g} m / {one.rotation_tol:g} rad); the wrist centre is at "
                 f"the edge of the workspace")
+    centre = "[" + ", ".join(f"{v:.6g}" for v in C) + "]"
     if min(dists) > hi:
-        return (f"out of reach: the wrist centre {np.round(C, 6).tolist()} m is {min(dists):.6g} m from "
+        return (f"out of reach: the wrist centre {centre} m is {min(dists):.6g} m from "
                 f"axis 2, beyond the stretched arm ({hi:.6g} m) by {min(dists) - hi:.3g} m")
-    return (f"out of reach: the wrist centre {np.round(C, 6).tolist()} m is {max(dists):.6g} m from "
+    return (f"out of reach: the wrist centre {centre} m is {max(dists):.6g} m from "
             f"axis 2, inside the folded arm ({lo:.6g} m)")
 
 

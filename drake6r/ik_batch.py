@@ -392,7 +392,8 @@ def solve_batch(c: Consts, X: np.ndarray, q_ref, pos_tol: float, rot_tol: float)
         "dist": np.empty((n, 8, 3)),
         "centre": np.empty((n, 3)),
     }
-    with np.errstate(invalid="ignore", divide="ignore"):
+    # Poses absurdly far away overflow to inf and come out as out of reach.
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         for s in range(0, n, _CHUNK):
             e = min(s + _CHUNK, n)
             _solve_chunk(c, Xf[s:e], None if th_ref is None else th_ref[s:e], s, shape,

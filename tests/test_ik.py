@@ -604,3 +604,18 @@ def test_random_opw_geometries_round_trip(data, seed):
     moved = ik(robot, Xr)
     dp2, dth2 = pose_error(drake6r.fk(robot, np.nan_to_num(moved.q)), Xr[:, None])
     assert np.all(dp2[moved.valid] < 1e-9) and np.all(dth2[moved.valid] < 1e-9)
+
+
+def test_absurdly_far_pose_is_out_of_reach_without_warnings():
+    import warnings
+
+    robot = drake6r.load_robot("abb_irb2400_10")
+    X = np.eye(4)
+    X[0, 3] = 1e308
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # a numpy overflow warning would fail the test
+        one = drake6r.ik(robot, X)
+        many = drake6r.ik(robot, np.stack([X, X]))
+        reason = one.reason()
+    assert one.status_name == "out_of_reach" and "beyond the stretched arm" in reason
+    assert not many.valid.any()
