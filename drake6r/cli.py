@@ -284,7 +284,7 @@ def cmd_ik(args) -> int:
         lim = "ok" if sol.within_limits[slot] else "OUTSIDE"
         sing = ",".join(n for n, s in zip(SINGULARITIES, sol.singular[slot], strict=True) if s) or "-"
         print(f"{slot:>4} {values:<54} {lim:<8} {sing:<16} {BRANCH_LABELS[slot]}")
-    print(f"{int(sol.feasible.sum())} solution(s) within the joint limits: {sol.reason()}")
+    print(sol.reason())  # "ok: N solution(s) within the joint limits", or why there is none
     if args.meshcat or args.html:
         view = _view(robot, args)
         shown = [s for s in range(8) if sol.feasible[s]]
