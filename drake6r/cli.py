@@ -284,7 +284,9 @@ def cmd_ik(args) -> int:
         lim = "ok" if sol.within_limits[slot] else "OUTSIDE"
         sing = ",".join(n for n, s in zip(SINGULARITIES, sol.singular[slot], strict=True) if s) or "-"
         print(f"{slot:>4} {values:<54} {lim:<8} {sing:<16} {BRANCH_LABELS[slot]}")
-    print(sol.reason())  # "ok: N solution(s) within the joint limits", or why there is none
+    n_ok = int(sol.feasible.sum())
+    # reason() already counts the solutions when there are some; else it says why there are none.
+    print(sol.reason() if sol.ok else f"{n_ok} solution(s) within the joint limits: {sol.reason()}")
     if args.meshcat or args.html:
         view = _view(robot, args)
         shown = [s for s in range(8) if sol.feasible[s]]
