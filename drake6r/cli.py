@@ -205,7 +205,7 @@ SIMULATED_TRACE_COLOR = (0.85, 0.20, 0.75, 1.0)
 
 
 def _job_scene(view, result, *, autoplay: bool = True, sim=None, exaggerate: float = 1.0) -> float:
-    """Seams, TCP traces, targets and the animation of a planned job; returns the duration (s).
+    """Workpiece, seams, TCP traces, targets and the animation of a planned job; returns the duration (s).
 
     With a simulation ``sim`` its TCP trace is drawn beside the planned one,
     its deviation from the plan scaled by ``exaggerate``.
@@ -213,6 +213,9 @@ def _job_scene(view, result, *, autoplay: bool = True, sim=None, exaggerate: flo
     from drake6r.kinematics import fk
 
     tr = result.trajectory
+    for box in result.job.workpiece:
+        color = {} if box.color is None else {"color": box.color}
+        view.box(f"workpiece/{box.name}", box.size, box.X_BO, **color)
     for k, (a, b) in enumerate(result.seams()):
         view.tube(f"seam_{k}", np.stack([a, b]), radius=0.006)
     p_trace = fk(result.robot, tr.q)[:, :3, 3]

@@ -11,7 +11,8 @@ diagram with Drake's ``MeshcatVisualizer``.  It can
 - record a timed trajectory as a Meshcat animation (:meth:`RobotView.animate`)
   which plays, pauses and changes speed from Meshcat's "Animations" controls;
 - draw paths as tubes of cylinders (WebGL caps line width at 1 px), points
-  as spheres and translucent "ghost" arms (e.g. every IK solution);
+  as spheres, boxes (a workpiece) and translucent "ghost" arms (e.g. every
+  IK solution);
 - export a self-contained HTML file (:meth:`RobotView.save_html`) that plays
   offline.  Opening it as ``replay.html?t=12.5`` starts paused at 12.5 s.
 - jog the joints with Drake's ``JointSliders`` and a live TCP pose read-out
@@ -40,6 +41,8 @@ log = logging.getLogger(__name__)
 SEAM_COLOR = (0.10, 0.45, 0.95, 0.85)
 TRACE_COLOR = (0.10, 0.75, 0.30, 1.0)
 WAYPOINT_COLOR = (0.95, 0.85, 0.10, 1.0)
+#: Workpieces: a grey-blue steel, apart from the orange links and the green / magenta traces.
+WORKPIECE_COLOR = (0.50, 0.58, 0.68, 1.0)
 GHOST_ALPHA = 0.35
 #: Keyboard jog keys (JavaScript key codes) of joints 1..6 in the live jog view.
 JOG_KEYS_UP = ("KeyQ", "KeyW", "KeyE", "KeyR", "KeyT", "KeyY")
@@ -239,6 +242,34 @@ class RobotView:
         for j, c in enumerate(p):
             self.meshcat.SetObject(f"{path}/{j}", Sphere(radius), rgba)
             self.meshcat.SetTransform(f"{path}/{j}", RigidTransform(c))
+
+    def box(self, name: str, size, X, color=WORKPIECE_COLOR) -> None:
+        """A box, e.g. a workpiece plate.
+
+        Parameters
+        ----------
+        name : str
+            Scene path under ``/overlays``.
+        size : array_like, shape (3,)
+            Edge lengths along the box's x, y, z axes, m, each > 0.
+        X : array_like, shape (4, 4)
+            Pose of the box centre in the base frame, m.
+        color : tuple
+            (r, g, b[, a]) in 0..1.
+        """
+        from pydrake.geometry import Box
+        from pydrake.math import RigidTransform
+
+        from drake6r.transforms import check_pose
+
+        size = np.asarray(size, dtype=float)
+        if size.shape != (3,) or not np.all(np.isfinite(size)) or not np.all(size > 0):
+            raise InputError(f"Expected a box size of 3 finite lengths > 0 in metres, got {size.tolist()!r}")
+        X_WO = self.robot.X_WB @ check_pose(X, name="box pose X")
+        path = f"/overlays/{name}"
+        self.meshcat.Delete(path)
+        self.meshcat.SetObject(path, Box(*size), _rgba(color))
+        self.meshcat.SetTransform(path, RigidTransform(X_WO))
 
     def ghost(self, q, *, name: str | None = None, alpha: float = GHOST_ALPHA, color=None) -> str:
         """A translucent copy of the arm at ``q`` (6,) rad, beside the animated robot.

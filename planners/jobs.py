@@ -29,6 +29,12 @@ returns them), or in ``work_frame`` when one is given::
     work_frame?:                 # frame of the move targets, in the base frame
       xyz_mm: [x, y, z]
       rpy_deg: [r, p, y]
+    workpiece?:                  # boxes drawn in the 3-D view (display only, no collision check)
+      - name: str                # unique; no '/'
+        size_mm: [x, y, z]       # edge lengths, each > 0
+        xyz_mm: [x, y, z]        # pose of the box centre, in the work frame like the targets
+        rpy_deg: [r, p, y]
+        color_rgba?: [r, g, b, a]  # each in 0..1
     start_deg: [q1, ..., q6]     # start configuration
     limits?:
       velocity_scale?: 1.0       # fractions (0, 1] of the model's joint limits
@@ -93,10 +99,15 @@ MOVE_TYPES = ("ptp", "lin")
 # -- the schema --------------------------------------------------------------------------------
 
 
-def _vec(n: int, *, default=MISSING, positive: bool = False):
-    """A field holding a list of ``n`` numbers."""
+def _vec(n: int, *, default=MISSING, positive: bool = False, unit: bool = False):
+    """A field holding a list of ``n`` numbers, each > 0 if ``positive``, in [0, 1] if ``unit``."""
     kw = {} if default is MISSING else {"default": default}
-    return field(metadata={"len": n, "positive": positive}, **kw)
+    return field(metadata={"len": n, "positive": positive, "unit": unit}, **kw)
+
+
+def _list_of(cls):
+    """A field holding a list of ``cls`` mappings (the moves, the workpiece boxes)."""
+    return field(default=(), metadata={"items": cls})
 
 
 def _num(default=MISSING, *, positive: bool = False, nonnegative: bool = False, fraction: bool = False):
@@ -162,18 +173,51 @@ class Move:
 
 
 @dataclass(frozen=True)
+class BoxSpec:
+    """A workpiece box: edge lengths (mm), pose of its centre in the work frame, colour."""
+
+    name: str
+    size_mm: tuple = _vec(3, positive=True)
+    xyz_mm: tuple = _vec(3)
+    rpy_deg: tuple = _vec(3)
+    color_rgba: tuple | None = _vec(4, default=None, unit=True)
+
+
+@dataclass(frozen=True, eq=False)
+class WorkpieceBox:
+    """A workpiece box resolved into the robot base frame.
+
+    Attributes
+    ----------
+    name : str
+    size : ndarray, shape (3,)
+        Edge lengths along the box's own x, y, z axes, m.
+    X_BO : ndarray, shape (4, 4)
+        Pose of the box centre O in the robot base frame B, m.
+    color : tuple of 4 floats or None
+        (r, g, b, a) in 0..1; None for the viewer's default.
+    """
+
+    name: str
+    size: np.ndarray
+    X_BO: np.ndarray
+    color: tuple | None = None
+
+
+@dataclass(frozen=True)
 class JobSpec:
     """The job file's content, checked, before the robot is resolved."""
 
     robot: str
     start_deg: tuple = _vec(6)
-    moves: tuple = ()
+    moves: tuple = _list_of(Move)
     description: str = ""
     tool: ToolSpec | None = None
     base: PoseSpec | None = None
     work_frame: PoseSpec | None = None
     limits: LimitsSpec = field(default_factory=LimitsSpec)
     sample_rate_hz: float = _num(100.0, positive=True)
+    workpiece: tuple = _list_of(BoxSpec)
 
 
 @dataclass(frozen=True, eq=False)
@@ -192,6 +236,8 @@ class Job:
         Pose of the work frame (targets) in the base frame; identity by default.
     source : str
         Where the job came from (file path or ``"<dict>"``), for messages.
+    workpiece : tuple of WorkpieceBox
+        The workpiece boxes with their poses in the base frame (``X_BW`` applied).
     """
 
     spec: JobSpec
@@ -199,6 +245,7 @@ class Job:
     q_start: np.ndarray
     X_BW: np.ndarray
     source: str = "<dict>"
+    workpiece: tuple = ()
 
     @property
     def moves(self) -> tuple:
@@ -309,9 +356,17 @@ def _value(tp, f, node: _Node, key: str, source: str):
         n = meta["len"]
         if not isinstance(v, list) or len(v) != n:
             raise InputError(f"{at}: expected a list of {n} numbers, got {_describe(v)}")
-        return tuple(_number(item.value, f"{source}: line {item.line}: {key}[{i}]")
-                     for i, item in enumerate(v))
-    if tp is tuple:  # the moves
+        out = []
+        for i, item in enumerate(v):
+            item_at = f"{source}: line {item.line}: {key}[{i}]"
+            x = _number(item.value, item_at)
+            if meta.get("positive") and not x > 0:
+                raise InputError(f"{item_at}: expected a value > 0, got {x!r}")
+            if meta.get("unit") and not 0 <= x <= 1:
+                raise InputError(f"{item_at}: expected a value in 0..1, got {x!r}")
+            out.append(x)
+        return tuple(out)
+    if tp is tuple and meta.get("items") is Move:
         if not isinstance(v, list):
             raise InputError(f"{at}: expected a list of moves, got {_describe(v)}")
         moves = []
@@ -319,6 +374,19 @@ def _value(tp, f, node: _Node, key: str, source: str):
             move = _read(Move, item, f"{key}[{i}]", source)
             moves.append(_check_move(move, f"{source}: line {item.line}: {key}[{i}] {move.label}"))
         return tuple(moves)
+    if tp is tuple and meta.get("items") is BoxSpec:
+        if not isinstance(v, list):
+            raise InputError(f"{at}: expected a list of boxes, got {_describe(v)}")
+        boxes = []
+        for i, item in enumerate(v):
+            box = _read(BoxSpec, item, f"{key}[{i}]", source)
+            box_at = f"{source}: line {item.line}: {key}[{i}].name"
+            if not box.name or "/" in box.name:
+                raise InputError(f"{box_at}: expected a non-empty name without '/', got {box.name!r}")
+            if any(b.name == box.name for b in boxes):
+                raise InputError(f"{box_at}: the name {box.name!r} appears twice")
+            boxes.append(box)
+        return tuple(boxes)
     if isinstance(tp, type) and hasattr(tp, "__dataclass_fields__"):
         return _read(tp, node, key, source)
     if tp is bool:
@@ -478,7 +546,13 @@ def _job_from_text(text: str, source: str, base_dir: Path) -> Job:
             _check_in_limits(robot, np.radians(move.joints_deg),
                              f"{source}: moves[{i}] {move.label}: joints_deg")
     X_BW = spec.work_frame.matrix() if spec.work_frame is not None else np.eye(4)
-    return Job(spec=spec, robot=robot, q_start=q_start, X_BW=X_BW, source=source)
+    # Boxes are placed like the move targets: in the work frame, then into the base frame.
+    workpiece = tuple(
+        WorkpieceBox(name=b.name, size=np.asarray(b.size_mm) / 1000.0,
+                     X_BO=X_BW @ PoseSpec(b.xyz_mm, b.rpy_deg).matrix(), color=b.color_rgba)
+        for b in spec.workpiece
+    )
+    return Job(spec=spec, robot=robot, q_start=q_start, X_BW=X_BW, source=source, workpiece=workpiece)
 
 
 def _check_in_limits(robot: Robot, q: np.ndarray, at: str):

@@ -120,6 +120,78 @@ def test_bad_job_files_name_file_move_and_key(tmp_path, text, expected):
         assert part in message, f"{part!r} not in {message!r}"
 
 
+WORKPIECE = MINIMAL + """\
+work_frame:
+  xyz_mm: [1000, 0, 300]
+  rpy_deg: [0, 0, 90]
+workpiece:
+  - name: plate
+    size_mm: [300, 200, 10]
+    xyz_mm: [100, 20, 5]
+    rpy_deg: [90, 0, 0]
+    color_rgba: [0.5, 0.6, 0.7, 1.0]
+  - name: web
+    size_mm: [10, 200, 80]
+    xyz_mm: [0, 0, 40]
+    rpy_deg: [0, 0, 0]
+"""
+
+
+def test_workpiece_boxes_are_placed_in_the_work_frame_by_hand(tmp_path):
+    job = load_job(write(tmp_path, WORKPIECE))
+    plate, web = job.workpiece
+    assert (plate.name, web.name) == ("plate", "web")
+    np.testing.assert_allclose(plate.size, [0.3, 0.2, 0.01])
+    # Work frame yawed 90 deg at (1000, 0, 300) mm: (100, 20, 5) in W is (1000 - 20, 100, 300 + 5) in B,
+    # and the box's roll of 90 deg follows the frame's yaw: R = Rz(90) Rx(90), worked out by hand.
+    np.testing.assert_allclose(plate.X_BO[:3, 3], [0.98, 0.1, 0.305], atol=1e-12)
+    np.testing.assert_allclose(plate.X_BO[:3, :3], [[0, 0, 1], [1, 0, 0], [0, 1, 0]], atol=1e-12)
+    np.testing.assert_allclose(plate.X_BO[3], [0, 0, 0, 1])
+    assert plate.color == (0.5, 0.6, 0.7, 1.0)
+    np.testing.assert_allclose(web.X_BO[:3, 3], [1.0, 0.0, 0.34], atol=1e-12)
+    np.testing.assert_allclose(web.X_BO[:3, :3], [[0, -1, 0], [1, 0, 0], [0, 0, 1]], atol=1e-12)
+    assert web.color is None
+    # No workpiece: nothing to draw.
+    assert load_job(write(tmp_path, MINIMAL, "plain.yaml")).workpiece == ()
+
+
+@pytest.mark.parametrize(
+    "old, new, expected",
+    [
+        ("    color_rgba: [0.5, 0.6, 0.7, 1.0]\n", "    colour: grey\n",
+         ["line 15", "workpiece[0].colour", "unknown key 'colour'", "color_rgba"]),
+        ("[300, 200, 10]", "[300, 200]",
+         ["line 12", "workpiece[0].size_mm", "expected a list of 3", "a list of 2"]),
+        ("[300, 200, 10]", "[300, 0, 10]", ["line 12", "workpiece[0].size_mm[1]", "> 0", "0.0"]),
+        ("[300, 200, 10]", "[300, 200, -10]", ["workpiece[0].size_mm[2]", "> 0", "-10.0"]),
+        ("[100, 20, 5]", "[100, 20, 5, 1]", ["line 13", "workpiece[0].xyz_mm", "expected a list of 3"]),
+        ("rpy_deg: [90, 0, 0]", "rpy_deg: [90, 0]",
+         ["line 14", "workpiece[0].rpy_deg", "expected a list of 3"]),
+        ("[0.5, 0.6, 0.7, 1.0]", "[0.5, 0.6, 0.7]", ["line 15", "workpiece[0].color_rgba", "a list of 4"]),
+        ("[0.5, 0.6, 0.7, 1.0]", "[128, 150, 180, 255]", ["workpiece[0].color_rgba[0]", "0..1", "128"]),
+        ("[300, 200, 10]", "[300, big, 10]", ["workpiece[0].size_mm[1]", "expected a number", "'big'"]),
+        ("  - name: plate\n", "  - size_mm: [1, 1, 1]\n    name: plate\n",
+         ["line 13", "key 'size_mm' appears twice"]),
+        ("  - name: web\n", "  - name: plate\n", ["line 16", "workpiece[1].name", "'plate' appears twice"]),
+        ("  - name: web\n", "  - label: web\n", ["workpiece[1].label", "unknown key 'label'"]),
+        ("    size_mm: [10, 200, 80]\n", "", ["workpiece[1]", "missing required key 'size_mm'"]),
+        ("  - name: plate\n", "  - name: a/b\n", ["workpiece[0].name", "without '/'", "'a/b'"]),
+    ],
+    ids=["unknown-key", "size-length", "zero-size", "negative-size", "xyz-length", "rpy-length",
+         "colour-length", "colour-range", "size-type", "duplicate-key", "duplicate-name", "unknown-key-2",
+         "missing-size", "slash-in-name"],
+)
+def test_bad_workpiece_names_file_line_and_key(tmp_path, old, new, expected):
+    assert WORKPIECE.count(old) == 1
+    path = write(tmp_path, WORKPIECE.replace(old, new))
+    with pytest.raises(InputError) as info:
+        load_job(path)
+    message = str(info.value)
+    assert message.startswith(str(path)), message
+    for part in expected:
+        assert part in message, f"{part!r} not in {message!r}"
+
+
 def test_missing_file_is_input_error(tmp_path):
     with pytest.raises(InputError, match="cannot read the job file"):
         load_job(tmp_path / "nothing.yaml")
@@ -189,6 +261,43 @@ def test_seams_are_straight_at_weld_speed_by_fk(weld):
         mid = slice(len(speed) // 4, 3 * len(speed) // 4)
         np.testing.assert_allclose(speed[mid], 0.010, rtol=0.01)
         assert weld.moves[k].duration > 0.9 * np.linalg.norm(b - a) / 0.010
+
+
+def _in_box_frame(box, p_B):
+    """Points (n, 3) of the base frame in a workpiece box's centre frame, m."""
+    X = box.X_BO
+    return (np.atleast_2d(p_B) - X[:3, 3]) @ X[:3, :3]
+
+
+def test_weld_plates_carry_the_seams_just_below_the_tcp_path(weld):
+    plates = {b.name: b for b in weld.job.workpiece}
+    assert set(plates) == {"base plate", "web"}
+    base, web = plates["base plate"], plates["web"]
+    # The two welds at 10 mm/s: from the target before each to its own target.
+    names = [m.name for m in weld.moves]
+    seams = [(weld.moves[k - 1].X_goal[:3, 3], weld.moves[k].X_goal[:3, 3])
+             for k in (names.index("seam 1"), names.index("seam 2"))]
+    for a, b in seams:
+        # Every seam runs 3 mm above the base plate's top face, within its outline.
+        p = _in_box_frame(base, np.stack([a, b]))
+        np.testing.assert_allclose(p[:, 2], base.size[2] / 2 + 0.003, atol=1e-9)
+        assert np.all(np.abs(p[:, :2]) <= base.size[:2] / 2 + 1e-9)
+    # Seam 1 is the fillet in front of the web's face (3 mm off it), along the web.
+    p = _in_box_frame(web, np.stack(seams[0]))
+    np.testing.assert_allclose(p[:, 0], -web.size[0] / 2 - 0.003, atol=1e-9)
+    assert np.all(np.abs(p[:, 1:]) <= web.size[1:] / 2 + 1e-9)
+    # Seam 2 runs along the base plate's edge and ends at the web.
+    p = _in_box_frame(base, np.stack(seams[1]))
+    np.testing.assert_allclose(p[:, 1], base.size[1] / 2, atol=1e-9)
+    assert np.isclose(_in_box_frame(web, seams[1][0])[0, 0], -web.size[0] / 2 - 0.003)
+
+
+def test_weld_tcp_path_never_enters_the_plates(weld):
+    p_tcp = drake6r.fk(weld.robot, weld.trajectory.q)[:, :3, 3]
+    for box in weld.job.workpiece:
+        p = _in_box_frame(box, p_tcp)
+        inside = np.all(np.abs(p) < box.size / 2, axis=1)
+        assert not inside.any(), f"TCP inside {box.name} at t = {weld.trajectory.t[inside][0]:.2f} s"
 
 
 def test_reorientation_keeps_the_torch_tip(weld):

@@ -79,6 +79,80 @@ def test_animation_duration_and_html_growth(view):
     assert "a.seek(t)" not in view.static_html(seekable=False)
 
 
+def _packed_doubles(blob: bytes, key: bytes, n: int) -> np.ndarray:
+    """``n`` float64 values that follow msgpack key ``key`` in a packed Meshcat message."""
+    import struct
+
+    at = blob.index(key) + len(key)
+    if n > 1:
+        assert blob[at] == 0xDC  # array 16
+        at += 3
+    out = []
+    for _ in range(n):
+        assert blob[at] == 0xCB  # float 64
+        out.append(struct.unpack(">d", blob[at + 1:at + 9])[0])
+        at += 9
+    return np.array(out)
+
+
+def test_box_is_in_the_scene_at_its_world_pose(hk6r, meshcat):
+    from drake6r.rpy import pose_from_xyz_rpy
+
+    meshcat.Delete()
+    X_WB = pose_from_xyz_rpy([0.5, -0.2, 0.1], np.radians([0, 0, 90]))
+    view = RobotView(hk6r.with_base(X_WB), meshcat=meshcat)
+    X_BO = pose_from_xyz_rpy([1.0, 0.1, 0.3], np.radians([10, 20, 30]))
+    view.box("workpiece/plate", [0.3, 0.2, 0.01], X_BO, color=(0.5, 0.6, 0.7, 1.0))
+    path = "/overlays/workpiece/plate"
+    assert meshcat.HasPath(path)
+    obj = meshcat._GetPackedObject(path)
+    assert b"BoxGeometry" in obj
+    size = [_packed_doubles(obj, k, 1)[0] for k in (b"\xa5width", b"\xa6height", b"\xa5depth")]
+    np.testing.assert_allclose(size, [0.3, 0.2, 0.01])
+    # three.js colour 0xRRGGBB of (0.5, 0.6, 0.7).
+    at = obj.index(b"\xa5color\xce") + 7
+    assert int.from_bytes(obj[at:at + 4], "big") == (127 << 16) | (153 << 8) | 178
+    # The transform is the box centre in the world, X_WB X_BO (three.js: column-major).
+    X = _packed_doubles(meshcat._GetPackedTransform(path), b"\xa6matrix", 16).reshape(4, 4).T
+    np.testing.assert_allclose(X, X_WB @ X_BO, atol=1e-12)
+    # Drawing it again replaces it.
+    view.box("workpiece/plate", [0.1, 0.1, 0.1], np.eye(4))
+    size = [_packed_doubles(meshcat._GetPackedObject(path), k, 1)[0]
+            for k in (b"\xa5width", b"\xa6height", b"\xa5depth")]
+    np.testing.assert_allclose(size, [0.1, 0.1, 0.1])
+
+
+def test_job_scene_draws_the_workpiece(meshcat):
+    from drake6r.cli import _job_scene
+    from planners.jobs import job_from_dict, run_job
+
+    job = job_from_dict({
+        "robot": "hk6r", "start_deg": [0, 20, 100, 0, 60, 0],
+        "work_frame": {"xyz_mm": [1000, 0, 300], "rpy_deg": [0, 0, 0]},
+        "workpiece": [{"name": "plate", "size_mm": [300, 250, 10], "xyz_mm": [-100, -25, -8],
+                       "rpy_deg": [0, 0, 0]}],
+        "moves": [{"type": "ptp", "joints_deg": [10, 20, 100, 0, 60, 0]}],
+    })
+    result = run_job(job, with_torques=False)
+    assert result.ok, result.reason
+    meshcat.Delete()
+    meshcat.DeleteRecording()
+    view = RobotView(job.robot, meshcat=meshcat)
+    _job_scene(view, result)
+    assert meshcat.HasPath("/overlays/workpiece/plate")
+    X = _packed_doubles(meshcat._GetPackedTransform("/overlays/workpiece/plate"), b"\xa6matrix", 16)
+    np.testing.assert_allclose(X.reshape(4, 4).T[:3, 3], [0.9, -0.025, 0.292], atol=1e-12)
+    assert b"BoxGeometry" in meshcat._GetPackedObject("/overlays/workpiece/plate")
+    # ... and it is in the exported page: Meshcat inlines each scene command as base64 msgpack.
+    import base64
+    import re
+
+    commands = [base64.b64decode(c) for c in
+                re.findall(r'fetch\("data:application/octet-binary;base64,([A-Za-z0-9+/=]+)"\)',
+                           view.static_html())]
+    assert any(b"/overlays/workpiece/plate" in c and b"BoxGeometry" in c for c in commands)
+
+
 @pytest.mark.parametrize("call, match", [
     (lambda v: v.show([0, 0, np.nan, 0, 0, 0]), "NaN|finite|nan"),
     (lambda v: v.show(np.zeros(5)), "shape"),
@@ -89,8 +163,11 @@ def test_animation_duration_and_html_growth(view):
     (lambda v: v.points("x", [[0, 0, np.inf]]), "finite"),
     (lambda v: v.ghost(np.zeros(6), alpha=1.5), "alpha"),
     (lambda v: v.tube("x", np.eye(3), color=(1, 0)), "colour"),
+    (lambda v: v.box("b", [0.1, 0.0, 0.1], np.eye(4)), "size"),
+    (lambda v: v.box("b", [0.1, 0.1], np.eye(4)), "size"),
+    (lambda v: v.box("b", [0.1, 0.1, 0.1], np.diag([1.0, 1.0, 2.0, 1.0])), "box pose"),
 ], ids=["nan-q", "short-q", "time-back", "t-q-mismatch", "nan-trajectory", "bad-points", "inf-point",
-        "bad-alpha", "bad-colour"])
+        "bad-alpha", "bad-colour", "zero-box", "short-box", "bad-box-pose"])
 def test_bad_input_raises_input_error(view, call, match):
     with pytest.raises(InputError, match=match):
         call(view)
