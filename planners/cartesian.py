@@ -365,6 +365,12 @@ def _line(
         float(si): (Xi, qi, int(b), _Lazy(sols, k))
         for k, (si, Xi, qi, b) in enumerate(zip(s, X, q, slots, strict=True))
     }
+    def failed_after(ss, qq, k, fail):
+        # The samples of this round up to and including ss[k], with the failure that stopped it there.
+        keep = ss <= ss[k]
+        return _failed(seg, ss[keep], qq[keep], np.array([samples[x][0] for x in ss[keep]]),
+                       np.array([samples[x][2] for x in ss[keep]]), fail, common)
+
     for _ in range(max_refinements):
         ss = np.array(sorted(samples))
         qq = np.array([samples[x][1] for x in ss])
@@ -389,16 +395,7 @@ def _line(
             fail = _jump_failure(
                 robot, _one(a[3]), _one(b[3]), a[1], b[1], a[2], b[2], float(ss[k + 1]), b[0][:3, 3].copy()
             )
-            keep = ss <= ss[k]
-            return _failed(
-                seg,
-                ss[keep],
-                qq[keep],
-                np.array([samples[x][0] for x in ss[keep]]),
-                np.array([samples[x][2] for x in ss[keep]]),
-                fail,
-                common,
-            )
+            return failed_after(ss, qq, k, fail)
         Xn, soln = solver.solve(mids[todo])
         for m, k in enumerate(todo):
             left, right = samples[ss[k]], samples[ss[k + 1]]
@@ -414,16 +411,7 @@ def _line(
                     best, best_d, best_slot = qb, d, b
             if best is None:
                 fail = _point_failure(robot, soln[m], left[2], float(mids[k]), Xn[m][:3, 3].copy(), left[1])
-                keep = ss <= ss[k]
-                return _failed(
-                    seg,
-                    ss[keep],
-                    qq[keep],
-                    np.array([samples[x][0] for x in ss[keep]]),
-                    np.array([samples[x][2] for x in ss[keep]]),
-                    fail,
-                    common,
-                )
+                return failed_after(ss, qq, k, fail)
             samples[float(mids[k])] = (Xn[m], best, best_slot, soln[m])
     else:
         log.warning("line: refinement stopped after %d passes", max_refinements)

@@ -34,6 +34,7 @@ import dataclasses
 import logging
 import time as _time
 from dataclasses import dataclass, field
+from types import SimpleNamespace
 
 import numpy as np
 
@@ -594,7 +595,8 @@ def simulate(
              + ("" if saturate else ", no saturation"))
     # A run stopped early reports on the seams it reached.
     reached = tuple(sm for sm in seams if sm.t_start <= result["t"][-1] + 1e-9) if lost else seams
-    report = analyse(_Arrays(**result), reached, label=label)
+    # analyse reads the arrays by name before the result exists.
+    report = analyse(SimpleNamespace(**result), reached, label=label)
     log.info("simulated %.2f s of %s in %.2f s wall: TCP path max %.4f mm", duration, controller, wall,
              1e3 * report.path_max)
     return SimulationResult(**result, controller=controller, gains=gains, mismatch=mismatch,
@@ -643,25 +645,6 @@ def _watch_for_divergence(simulator, diagram, plant, robot: Robot) -> dict:
 
     simulator.set_monitor(monitor)
     return lost
-
-
-@dataclass
-class _Arrays:
-    """The arrays :func:`planners.accuracy.analyse` reads, before the result exists."""
-
-    t: np.ndarray
-    q: np.ndarray
-    qd: np.ndarray
-    tau: np.ndarray
-    tau_demand: np.ndarray
-    q_ref: np.ndarray
-    qd_ref: np.ndarray
-    X_BT: np.ndarray
-    X_BT_ref: np.ndarray
-    v_BT: np.ndarray
-    v_BT_ref: np.ndarray
-    effort_limit: np.ndarray
-    joint_names: tuple
 
 
 def _reference(trajectory, times: np.ndarray):
